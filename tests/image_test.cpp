@@ -7,13 +7,18 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <latch>
+#include <set>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -352,4 +357,112 @@ TEST_CASE("image: write_atomically leaves no file when the writer throws", "[ima
     check_throws_naming([](const fs::path& p) { gfx::save_png(p, gfx::ImageRgba8(2, 2)); },
                         nowhere);
     CHECK_FALSE(fs::exists(tmp / "no"));
+}
+
+TEST_CASE("image: write_atomically from several threads at once leaves one writer's whole file",
+          "[image]") {
+    // Each writer writes its own letter in pieces, pausing between them, so
+    // that the writers overlap: with one temporary name for them all they
+    // would write into one file, and all but one rename would fail.
+    constexpr int writers = 8;
+    constexpr std::size_t piece = 4096, pieces = 48;
+    TempDir tmp;
+    const fs::path target = tmp / "out.bin";
+    for (int round = 0; round < 3; ++round) {
+        std::latch start(writers);
+        std::vector<std::string> errors(writers);
+        std::vector<std::thread> threads;
+        for (int w = 0; w < writers; ++w) {
+            threads.emplace_back([&, w] {
+                const std::string bytes(piece, static_cast<char>('A' + w));
+                start.arrive_and_wait();
+                try {
+                    gfx::write_atomically(target, [&](const fs::path& p) {
+                        std::ofstream out(p, std::ios::binary | std::ios::trunc);
+                        for (std::size_t i = 0; i < pieces; ++i) {
+                            out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+                            out.flush();
+                            std::this_thread::sleep_for(std::chrono::microseconds(100));
+                        }
+                        out.close();
+                        if (!out) throw std::runtime_error("write failed");
+                    });
+                } catch (const std::exception& e) {
+                    errors[static_cast<std::size_t>(w)] = e.what();
+                }
+            });
+        }
+        for (std::thread& t : threads) t.join();
+        INFO("round " << round);
+        for (const std::string& e : errors) CHECK(e == "");
+        const std::string got = read_bytes(target);
+        REQUIRE(got.size() == piece * pieces);
+        CHECK(got[0] >= 'A');
+        CHECK(got[0] < 'A' + writers);
+        CHECK(got.find_first_not_of(got[0]) == std::string::npos);  // one writer's bytes only
+        CHECK(files_in(tmp.path()) == 1);  // no temporary left
+    }
+}
+
+TEST_CASE("image: write_atomically names the file when the rename fails", "[image]") {
+    TempDir tmp;
+    const fs::path taken = tmp / "taken";  // a folder that is not empty
+    fs::create_directories(taken / "inside");
+    auto write = [](const fs::path& p) {
+        gfx::write_atomically(p, [](const fs::path& t) { write_bytes(t, "x"); });
+    };
+    check_throws_naming(write, taken, "cannot be written");
+    try {
+        write(taken);
+    } catch (const gfx::InputError& e) {
+        // The rename's own reason, not that of cleaning up after it.
+        CHECK(std::string(e.what()).find("Success") == std::string::npos);
+    }
+    CHECK(files_in(tmp.path()) == 1);
+    CHECK(fs::is_directory(taken / "inside"));
+}
+
+TEST_CASE("image: unique_name never repeats, across threads too", "[image]") {
+    constexpr int threads_n = 4, each = 2000;
+    std::vector<std::vector<std::string>> names(threads_n);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < threads_n; ++t)
+        threads.emplace_back([&, t] {
+            for (int i = 0; i < each; ++i)
+                names[static_cast<std::size_t>(t)].push_back(gfx::unique_name("run-"));
+        });
+    for (std::thread& t : threads) t.join();
+    std::set<std::string> all;
+    for (const auto& list : names) all.insert(list.begin(), list.end());
+    CHECK(all.size() == static_cast<std::size_t>(threads_n * each));
+    CHECK(all.begin()->rfind("run-" + std::to_string(::getpid()) + "-", 0) == 0);
+    CHECK(gfx::unique_name() != gfx::unique_name());
+}
+
+TEST_CASE("image: read_file reads to the end and names the file it cannot read", "[image]") {
+    TempDir tmp;
+    std::string bytes(300000, '\0');
+    for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i * 7 % 251);
+    write_bytes(tmp / "data.bin", bytes);
+    CHECK(gfx::read_file(tmp / "data.bin") == bytes);
+    CHECK(gfx::try_read_file(tmp / "data.bin") == bytes);
+    write_bytes(tmp / "empty", "");
+    CHECK(gfx::read_file(tmp / "empty").empty());
+    // /proc reports a size of 0: what comes back must be all there is.
+    const std::string status = gfx::read_file("/proc/self/status");
+    CHECK(status.find("\nPid:") != std::string::npos);
+    CHECK(status.find("\nThreads:") != std::string::npos);
+
+    auto read = [](const fs::path& p) { gfx::read_file(p); };
+    check_throws_naming(read, tmp / "missing.txt", "no such file");
+    check_throws_naming(read, tmp / "data.bin" / "below", "no such file");
+    check_throws_naming(read, tmp.path(), "folder");
+    CHECK_FALSE(gfx::try_read_file(tmp / "missing.txt").has_value());
+    CHECK_FALSE(gfx::try_read_file(tmp.path()).has_value());
+    if (::geteuid() != 0) {  // root reads a file of mode 000 all the same
+        fs::permissions(tmp / "data.bin", fs::perms::none);
+        check_throws_naming(read, tmp / "data.bin", "cannot be opened (Permission denied)");
+        CHECK_FALSE(gfx::try_read_file(tmp / "data.bin").has_value());
+        fs::permissions(tmp / "data.bin", fs::perms::owner_all);
+    }
 }
