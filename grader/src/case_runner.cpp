@@ -4,16 +4,15 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <atomic>
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <mutex>
-#include <fstream>
-#include <random>
 #include <sstream>
-#include <unistd.h>
 
 #include "compare.h"
+#include "files.h"
 #include "grade.h"
 #include "hash.h"
 #include "sandbox.h"
@@ -22,13 +21,6 @@ namespace gfx::grade {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 std::vector<std::string> parse_todos(const std::string& stderr_text) {
     std::vector<std::string> out;
@@ -44,12 +36,6 @@ std::vector<std::string> parse_todos(const std::string& stderr_text) {
 
 std::string last_lines(const std::string& s, std::size_t max_bytes) {
     return s.size() <= max_bytes ? s : s.substr(s.size() - max_bytes);
-}
-
-std::string unique_suffix() {
-    static std::atomic<unsigned> counter{0};
-    return std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" +
-           std::to_string(std::random_device{}() & 0xffff);
 }
 
 ImageRgba8 preview_of(const ImageRgbF& img) {
@@ -72,7 +58,7 @@ double golden_seconds(const fs::path& references_root, const std::string& lab, c
     std::error_code ec;
     if (!fs::exists(manifest, ec)) return 0;
     try {
-        auto j = nlohmann::json::parse(read_text(manifest));
+        auto j = nlohmann::json::parse(read_file(manifest));
         return j.at("cases").at(case_name).value("seconds", 0.0);
     } catch (const std::exception&) {
         return 0;
@@ -101,15 +87,13 @@ fs::path cached_reference(const GradeOptions& o, const fs::path& binary, const C
     std::error_code ec;
     if (fs::exists(image, ec) && fs::exists(meta, ec)) {
         try {
-            seconds = nlohmann::json::parse(read_text(meta)).value("seconds", 0.0);
+            seconds = nlohmann::json::parse(read_file(meta)).value("seconds", 0.0);
             return image;
         } catch (const std::exception&) {
         }
     }
     seconds = render_reference(o, binary, spec, image);
-    fs::path tmp = meta.string() + ".tmp" + unique_suffix();
-    std::ofstream(tmp) << nlohmann::json{{"case", spec.name}, {"seconds", seconds}}.dump();
-    fs::rename(tmp, meta);
+    write_file_atomic(meta, nlohmann::json{{"case", spec.name}, {"seconds", seconds}}.dump());
     return image;
 }
 
@@ -159,7 +143,7 @@ void run_case(const GradeOptions& o, const CaseSpec& spec, const fs::path& stude
     if (student_binary.empty()) return;  // build failed: verdict already set
 
     // The student's run, in a fresh folder that is the only thing it may write.
-    fs::path run_dir = o.work_root / "runs" / unique_suffix();
+    fs::path run_dir = o.work_root / "runs" / unique_name();
     fs::create_directories(run_dir);
     fs::path student_out = run_dir / ("student" + ext);
     SandboxSpec sb;

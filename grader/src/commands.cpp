@@ -1,6 +1,7 @@
 #include "commands.h"
 
 #include <gfx/error.h>
+#include <gfx/image.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -9,7 +10,6 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
-#include <fstream>
 #include <iostream>
 #include <mutex>
 #include <regex>
@@ -28,14 +28,6 @@ namespace gfx::grade {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    if (!in) throw InputError(p.string() + ": cannot be read");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 std::string lower(std::string s) {
     for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -209,7 +201,7 @@ int bless_command(const CommonOptions& c, bool check) {
         nlohmann::json old;
         if (fs::exists(golden_dir / "MANIFEST.json", ec)) {
             try {
-                old = nlohmann::json::parse(read_text(golden_dir / "MANIFEST.json"));
+                old = nlohmann::json::parse(read_file(golden_dir / "MANIFEST.json"));
             } catch (const std::exception&) {
                 old = nlohmann::json::object();
             }
@@ -499,18 +491,18 @@ int release_command(const CommonOptions& c, const std::string& dest_arg, bool fo
             std::string stem = file.substr(0, file.rfind('.'));
             if (hidden[lab].count(stem)) continue;
             if (file == "MANIFEST.json") {
-                auto j = nlohmann::json::parse(read_text(src));
+                auto j = nlohmann::json::parse(read_file(src));
                 for (const std::string& h : hidden[lab]) j["cases"].erase(h);
                 content = j.dump(2) + "\n";
                 rewritten = true;
             }
         }
         if (top == "labs" && rel.filename() == "lab.toml") {
-            content = strip_hidden_cases(read_text(src));
+            content = strip_hidden_cases(read_file(src));
             rewritten = true;
         }
         fs::create_directories(to.parent_path());
-        if (rewritten) std::ofstream(to, std::ios::binary) << content;
+        if (rewritten) write_file_atomic(to, content);
         else fs::copy_file(src, to);
         fs::permissions(to, fs::status(src).permissions(), ec);
         ++copied;

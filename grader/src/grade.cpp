@@ -9,15 +9,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <mutex>
-#include <random>
 #include <set>
-#include <sstream>
 #include <thread>
-#include <unistd.h>
 
+#include "files.h"
 #include "hash.h"
 #include "process.h"
 #include "sandbox.h"
@@ -29,25 +26,6 @@ namespace {
 
 // A student file larger than this is not source code.
 constexpr std::uintmax_t max_student_file_bytes = 1 << 20;
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-void write_text_if_changed(const fs::path& p, const std::string& text) {
-    std::error_code ec;
-    if (fs::exists(p, ec) && read_text(p) == text) return;
-    fs::create_directories(p.parent_path());
-    fs::path tmp = p.string() + ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-    }
-    fs::rename(tmp, p);
-}
 
 std::string safe_name(const std::string& name) {
     std::string out;
@@ -79,7 +57,13 @@ std::string snapshot_student_files(const LabManifest& manifest, const fs::path& 
         if (!fs::is_regular_file(status)) return "student file " + file + " is not a regular file";
         if (fs::file_size(src, ec) > max_student_file_bytes)
             return "student file " + file + " is larger than 1 MiB";
-        write_text_if_changed(to / file, read_text(src));
+        std::string text;
+        try {
+            text = read_file(src);
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        write_text_if_changed(to / file, text);
     }
     return "";
 }
@@ -247,8 +231,7 @@ double render_reference(const GradeOptions& o, const fs::path& binary, const Cas
     // The solution runs in the same sandbox as the students' code, so that
     // the two run times in a report are measured alike.
     fs::create_directories(out_file.parent_path());
-    fs::path run_dir = o.work_root / "runs" / ("ref-" + std::to_string(::getpid()) + "-" +
-                                               std::to_string(std::random_device{}()));
+    fs::path run_dir = o.work_root / "runs" / unique_name("ref-");
     fs::create_directories(run_dir);
     fs::path produced = run_dir / ("reference" + out_file.extension().string());
     SandboxSpec sb;
@@ -271,9 +254,16 @@ double render_reference(const GradeOptions& o, const fs::path& binary, const Cas
                                      r.timed_out ? "timed out" : !r.exited ? "killed by a signal" : "exit " + std::to_string(r.exit_code),
                                      tail(r.stderr_text, 2000), r.error));
     }
-    fs::path tmp = out_file.parent_path() / ("." + out_file.filename().string() + ".tmp" + std::to_string(::getpid()));
-    fs::copy_file(produced, tmp, fs::copy_options::overwrite_existing);
-    fs::rename(tmp, out_file);
+    try {
+        write_atomically(out_file, [&](const fs::path& tmp) {
+            std::error_code copy_ec;
+            fs::copy_file(produced, tmp, fs::copy_options::overwrite_existing, copy_ec);
+            if (copy_ec) throw InputError(out_file.string() + ": cannot be written (" + copy_ec.message() + ")");
+        });
+    } catch (...) {
+        fs::remove_all(run_dir, ec);
+        throw;
+    }
     fs::remove_all(run_dir, ec);
     return r.wall_seconds;
 }

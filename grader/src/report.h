@@ -27,15 +27,10 @@
 #include <string_view>
 #include <vector>
 
+#include "files.h"  // write_file_atomic, which every report is written with
 #include "result.h"
 
 namespace gfx::grade {
-
-// ---------------------------------------------------------------- files
-
-// Writes `content` to `path` through a temporary file in the same folder and
-// a rename. Throws std::runtime_error naming the file on any failure.
-void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
 // ---------------------------------------------------------------- verdicts
 

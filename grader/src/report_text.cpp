@@ -1,12 +1,5 @@
-// Text repairs and escapes shared by every report, and the atomic file write.
-#include <unistd.h>
-
-#include <atomic>
-#include <cerrno>
+// Text repairs and escapes shared by every report.
 #include <cstdint>
-#include <cstring>
-#include <fstream>
-#include <stdexcept>
 
 #include "report.h"
 #include "report_internal.h"
@@ -226,31 +219,6 @@ std::string base64_encode(std::string_view bytes) {
         out += '=';
     }
     return out;
-}
-
-void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
-    namespace fs = std::filesystem;
-    static std::atomic<unsigned> counter{0};
-    // Beside the target, so the rename never crosses file systems; unique per
-    // process and call, so parallel writers of one folder never collide.
-    const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    const fs::path temp = dir / ("." + path.filename().string() + ".tmp." +
-                                 std::to_string(::getpid()) + "." + std::to_string(counter++));
-    const auto fail = [&](const std::string& what) {
-        std::error_code ignored;
-        fs::remove(temp, ignored);
-        throw std::runtime_error("cannot write " + path.string() + ": " + what);
-    };
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out) fail(std::strerror(errno));
-        out.write(content.data(), static_cast<std::streamsize>(content.size()));
-        out.flush();
-        if (!out) fail("write failed");
-    }
-    std::error_code ec;
-    fs::rename(temp, path, ec);
-    if (ec) fail(ec.message());
 }
 
 }  // namespace gfx::grade

@@ -15,6 +15,8 @@
 // as signals; a student program that calls exit(139) is reported as SIGSEGV.
 #include "sandbox.h"
 
+#include <gfx/image.h>
+
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -36,7 +38,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -48,13 +49,9 @@ using Clock = std::chrono::steady_clock;
 
 std::atomic<unsigned> g_run_counter{0};
 
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return {};
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+// A /proc or cgroup file, read to its end; "" when it is not there (no
+// cgroup, an older kernel) or cannot be read.
+std::string read_text(const fs::path& path) { return try_read_file(path).value_or(std::string()); }
 
 // cgroup files want one write() of the whole value; an ofstream may split or
 // defer it and hide the error.
@@ -851,7 +848,7 @@ SandboxResult run_with(const SandboxSpec& spec, const Probe& probe) {
     std::vector<std::string> enforced = {bwrap ? "bubblewrap" : "rlimits only"};
     RunCgroup cgroup;
     if (cgroup.create(probe.cgroups, spec.limits,
-                      fmt::format("gfx-sandbox-{}-{}", ::getpid(), run_number), bwrap ? 3 : 0)) {
+                      unique_name("gfx-sandbox-"), bwrap ? 3 : 0)) {
         plan.cgroup_procs = cgroup.procs_files();
         enforced.push_back(probe.cgroups.describe());
     } else {
