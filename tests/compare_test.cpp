@@ -403,3 +403,123 @@ TEST_CASE("diff command: exit codes, messages, JSON and heat map", "[compare][di
     REQUIRE(run({(dir / "a.png").string(), (dir / "a.png").string(), "--json"}, &out) == 0);
     CHECK(nlohmann::json::parse(out)["psnr"] == "inf");
 }
+
+namespace {
+
+// Row s of an image as three planar rows padded with zeros to `padded`.
+struct Planes {
+    std::vector<float> data;
+    const float* rows[3];
+    Planes(const ImageRgbF& img, int s, int padded) : data(3 * static_cast<std::size_t>(padded), 0.0f) {
+        for (int c = 0; c < 3; ++c) {
+            float* p = data.data() + static_cast<std::size_t>(c) * static_cast<std::size_t>(padded);
+            for (int x = 0; x < img.width(); ++x) p[x] = img.at(x, s)[c];
+            rows[c] = p;
+        }
+    }
+};
+
+}  // namespace
+
+TEST_CASE("FlipStream: row by row, the same map as flip_ldr", "[compare][flip]") {
+    // Sizes under the filters' radius, odd widths, one row, one column.
+    for (auto [w, h] : {std::pair{1, 1}, {7, 3}, {37, 23}, {300, 5}, {5, 40}, {64, 64}}) {
+        const ImageRgbF a = test_image(std::max(w, 2), std::max(h, 2));
+        ImageRgbF ref(w, h), st(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) ref.at(x, y) = a.at(x, y);
+        st = noisy(ref, 30, static_cast<std::uint32_t>(w * 31 + h));
+        const ImageF whole = flip_ldr(st, ref);
+        FlipStream stream(w, h);
+        ImageF rows(w, h, -1.0f);
+        int popped = 0;
+        for (int s = 0; s < h; ++s) {
+            const Planes ps(st, s, stream.padded_width()), pr(ref, s, stream.padded_width());
+            stream.push(ps.rows, pr.rows);
+            int y = -1;
+            const float* v = nullptr;
+            while (stream.pop(y, v)) {
+                CHECK(y == popped);
+                CHECK(y <= s);
+                std::copy(v, v + w, &rows.at(0, y));
+                ++popped;
+            }
+        }
+        INFO(w << "x" << h);
+        CHECK(popped == h);
+        CHECK(rows.pixels() == whole.pixels());
+        const Planes p0(st, 0, stream.padded_width());
+        CHECK_THROWS_AS(stream.push(p0.rows, p0.rows), std::logic_error);  // past the last row
+    }
+}
+
+TEST_CASE("SsimStream: row by row, the same value as ssim", "[compare][ssim]") {
+    for (auto [w, h] : {std::pair{1, 1}, {3, 9}, {37, 23}, {64, 11}}) {
+        const ImageRgbF a = test_image(std::max(w, 2), std::max(h, 2));
+        ImageRgbF ref(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) ref.at(x, y) = a.at(x, y);
+        const ImageF x = luminance(noisy(ref, 25, 9)), y = luminance(ref);
+        SsimStream stream(w, h);
+        CHECK_THROWS_AS(stream.mean(), std::logic_error);  // not every row yet
+        for (int s = 0; s < h; ++s) stream.push(&x.at(0, s), &y.at(0, s));
+        INFO(w << "x" << h);
+        CHECK(stream.mean() == ssim(x, y));
+    }
+}
+
+TEST_CASE("compare: metrics alone equal compare's, and maps are kept only when asked", "[compare]") {
+    const ImageRgbF ref = test_image(70, 33);
+    ImageRgbF st = noisy(ref, 12, 4);
+    st.at(69, 32) = RgbF(std::numeric_limits<float>::quiet_NaN());  // the last pixel
+    st.at(0, 0).r = std::numeric_limits<float>::infinity();         // the first
+    for (bool hdr : {false, true}) {
+        CompareOptions o;
+        o.hdr = hdr;
+        o.tolerance = hdr ? 0.01 : 2;
+        const Comparison full = compare(st, ref, o);
+        const Metrics alone = compare_images(st, ref, o);
+        CHECK(nlohmann::json(full.metrics.flip_mean) == nlohmann::json(alone.flip_mean));
+        CHECK(full.metrics.flip_p95 == alone.flip_p95);
+        CHECK(full.metrics.ssim == alone.ssim);
+        CHECK(full.metrics.psnr == alone.psnr);
+        CHECK(full.metrics.failing_pixels == alone.failing_pixels);
+        CHECK(full.metrics.worst.size() == alone.worst.size());
+        CHECK(alone.nonfinite_pixels == 2);
+        REQUIRE(full.flip_map.width() == 70);
+        REQUIRE(full.error_map.width() == 70);
+        CHECK(full.flip_map.at(69, 32) == 1.0f);
+        CHECK(full.flip_map.at(0, 0) == 1.0f);
+        CHECK(std::isinf(full.error_map.at(69, 32)));
+        CHECK(std::isinf(full.error_map.at(0, 0)));
+        // The mean is the mean of the map, the pixels read as black included.
+        double total = 0;
+        for (float v : full.flip_map.pixels()) total += v;
+        CHECK(full.metrics.flip_mean == Approx(total / (70.0 * 33.0)).epsilon(1e-12));
+
+        o.keep_flip_map = false;
+        const Comparison errors_only = compare(st, ref, o);
+        CHECK(errors_only.flip_map.empty());
+        CHECK(errors_only.error_map.pixels() == full.error_map.pixels());
+        CHECK(errors_only.metrics.flip_p99 == full.metrics.flip_p99);
+        o.keep_flip_map = true;
+        o.keep_error_map = false;
+        const Comparison flip_only = compare(st, ref, o);
+        CHECK(flip_only.error_map.empty());
+        CHECK(flip_only.flip_map.pixels() == full.flip_map.pixels());
+    }
+}
+
+TEST_CASE("compare: a NaN in the reference's last row is found, whatever the options", "[compare]") {
+    ImageRgbF ref = test_image(20, 20);
+    ref.at(19, 19).b = -std::numeric_limits<float>::infinity();
+    for (bool hdr : {false, true})
+        for (bool flip : {false, true}) {
+            CompareOptions o;
+            o.hdr = hdr;
+            o.compute_flip = flip;
+            o.compute_ssim = false;
+            CHECK_THROWS_WITH(compare_images(test_image(20, 20), ref, o),
+                              "the reference image has 1 pixel with NaN or Inf");
+        }
+}

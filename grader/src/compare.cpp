@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "simd.h"
@@ -37,11 +39,14 @@ float from_order_key(std::uint32_t k) {
 // selection on the order keys: one histogram pass over the top 16 bits
 // finds each rank's bucket, a second over the low 16 bits of the values in
 // those buckets finds the value. Two linear passes, where nth_element on a
-// copy costs several times more for a megapixel map.
-std::vector<float> select_ranks(const std::vector<float>& v,
-                                const std::vector<std::size_t>& ranks) {
+// copy costs several times more for a megapixel map. The histograms are
+// kept per thread between calls: a grader compares hundreds of images, and
+// fresh pages for them each time cost more than the counting.
+std::vector<float> select_ranks(std::span<const float> v, const std::vector<std::size_t>& ranks) {
     constexpr std::size_t buckets = 1u << 16;
-    std::vector<std::uint32_t> high(buckets, 0);
+    thread_local std::vector<std::uint32_t> high, low;
+    thread_local std::vector<std::uint8_t> slot;  // 1 + index into `distinct`, 0: not wanted
+    high.assign(buckets, 0);
     for (float x : v) ++high[order_key(x) >> 16];
 
     // Each rank's bucket, and its rank inside the bucket.
@@ -57,10 +62,10 @@ std::vector<float> select_ranks(const std::vector<float>& v,
     std::vector<std::uint32_t> distinct = bucket_of;
     std::sort(distinct.begin(), distinct.end());
     distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-    std::vector<std::uint8_t> slot(buckets, 0);  // 1 + index into `distinct`, 0: not wanted
+    slot.assign(buckets, 0);
     for (std::size_t i = 0; i < distinct.size(); ++i)
         slot[distinct[i]] = static_cast<std::uint8_t>(i + 1);
-    std::vector<std::uint32_t> low(distinct.size() * buckets, 0);
+    low.assign(distinct.size() * buckets, 0);
     for (float x : v) {
         const std::uint32_t k = order_key(x);
         if (const std::uint8_t s = slot[k >> 16]) ++low[(s - 1u) * buckets + (k & 0xffffu)];
@@ -91,6 +96,9 @@ class WorstList {
         if (list_.size() > n_) list_.pop_back();
     }
     const std::vector<std::pair<double, std::size_t>>& entries() const { return list_; }
+    bool full() const { return list_.size() >= n_; }
+    // The error a pixel must exceed to enter a full list.
+    double threshold() const { return list_.empty() ? -1.0 : list_.back().first; }
 
   private:
     std::size_t n_;
@@ -104,6 +112,7 @@ struct ErrorSums {
     double max[3] = {0, 0, 0};
     double peak = 0;          // the reference's largest channel value
     std::size_t failing = 0;  // pixels whose largest difference exceeds the tolerance
+    float row_max = 0;        // the largest difference of the last row
 };
 
 // One row of per-channel differences |s - r| * unit (LDR: snapped to whole
@@ -121,7 +130,7 @@ struct ErrorSums {
     const V8 half = simd::broadcast(0.5f), big = simd::broadcast(1e6f);
     const V8 near = simd::broadcast(1e-3f), zero = simd::broadcast(0.0f);
     V8 vmax[3] = {zero, zero, zero};
-    V8 vpeak = zero;
+    V8 vpeak = zero, vrow = zero;
     constexpr int chunk = 32 * simd::lanes;
     for (int x0 = 0; x0 < n; x0 += chunk) {
         V8 csum[3] = {zero, zero, zero};
@@ -145,6 +154,7 @@ struct ErrorSums {
                 vpeak = simd::max(vpeak, rv);
             }
             simd::store(err + x, pixel);
+            vrow = simd::max(vrow, pixel);
             cfail -= pixel > vtol;  // true lanes are -1
         }
         for (int i = 0; i < simd::lanes; ++i) {
@@ -153,40 +163,76 @@ struct ErrorSums {
             sums.failing += static_cast<std::size_t>(cfail[i]);
         }
     }
+    sums.row_max = 0;
     for (int i = 0; i < simd::lanes; ++i) {
         for (int c = 0; c < 3; ++c) sums.max[c] = std::max(sums.max[c], double(vmax[c][i]));
         sums.peak = std::max(sums.peak, double(vpeak[i]));
+        sums.row_max = std::max(sums.row_max, vrow[i]);
     }
 }
 
-// Grey image for SSIM: LDR values clamped to [0, 1]; HDR values tone-mapped
-// at 2^exposure and sRGB-encoded.
-// One row of it into y[0, width).
-void ssim_luminance_row(const ImageRgbF& image, int row, bool hdr, float scale, float* y) {
-    const RgbF* in = &image.at(0, row);
-    if (!hdr) {  // the same arithmetic, without the branch in the loop, so that it vectorises
-        for (int i = 0; i < image.width(); ++i) {
-            float c[3] = {in[i].r, in[i].g, in[i].b};
-            for (float& v : c) v = v > 0.0f ? std::min(v, 1.0f) : 0.0f;
-            y[i] = 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2];
-        }
-        return;
+// Planar copies of one row of an interleaved image, padded with zeros to a
+// multiple of 8.
+void deinterleave(const RgbF* in, int w, float* const* out) {
+    for (int x = 0; x < w; ++x)
+        for (int c = 0; c < 3; ++c) out[c][x] = in[x][c];
+}
+
+// Whether any of the 3 planes' first n (a multiple of 8) values is NaN or
+// Inf: an all-ones exponent.
+[[gnu::target_clones("arch=x86-64-v3", "default")]] bool any_nonfinite(const float* const* planes,
+                                                                       int n) {
+    simd::I8 seen = {};
+    const simd::I8 exponent = simd::I8{} + 0x7f800000;
+    for (int c = 0; c < 3; ++c)
+        for (int x = 0; x < n; x += simd::lanes)
+            seen |= (simd::bits(simd::load(planes[c] + x)) & exponent) == exponent;
+    bool any = false;
+    for (int i = 0; i < simd::lanes; ++i) any |= seen[i] != 0;
+    return any;
+}
+
+// SSIM's grey row from planar LDR values: each clamped to [0, 1], then the
+// Rec. 709 weights.
+[[gnu::target_clones("arch=x86-64-v3", "default")]] void ldr_luminance_row(
+    const float* const* planes, int n, float* y) {
+    using simd::V8;
+    for (int x = 0; x < n; x += simd::lanes) {
+        const V8 r = simd::clamp(simd::load(planes[0] + x), 0.0f, 1.0f);
+        const V8 g = simd::clamp(simd::load(planes[1] + x), 0.0f, 1.0f);
+        const V8 b = simd::clamp(simd::load(planes[2] + x), 0.0f, 1.0f);
+        simd::store(y + x, simd::broadcast(0.2126f) * r + simd::broadcast(0.7152f) * g +
+                               simd::broadcast(0.0722f) * b);
     }
-    for (int i = 0; i < image.width(); ++i) {
+}
+
+// SSIM's grey row of an HDR image: tone-mapped at `scale`, sRGB-encoded.
+void hdr_luminance_row(const RgbF* in, int w, float scale, float* y) {
+    for (int i = 0; i < w; ++i) {
         float c[3] = {in[i].r, in[i].g, in[i].b};
-        for (float& v : c) {
-            if (hdr)
-                v = gfx::srgb_encode(tone_map(scale * v, ToneMapper::aces));
-            else
-                v = v > 0.0f ? std::min(v, 1.0f) : 0.0f;
-        }
+        for (float& v : c) v = gfx::srgb_encode(tone_map(scale * v, ToneMapper::aces));
         y[i] = 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2];
     }
 }
 
-}  // namespace
+std::size_t count_nonfinite(const ImageRgbF& image) {
+    std::size_t n = 0;
+    for (const RgbF& p : image.pixels()) n += finite(p) ? 0 : 1;
+    return n;
+}
 
-std::vector<double> percentiles(const std::vector<float>& v, const std::vector<double>& qs) {
+// Sum of n floats in double, four independent chains (one chain would wait
+// on each add's latency).
+double sum_row(const float* v, int n) {
+    double s[4] = {0, 0, 0, 0};
+    int x = 0;
+    for (; x + 4 <= n; x += 4)
+        for (int i = 0; i < 4; ++i) s[i] += v[x + i];
+    for (; x < n; ++x) s[0] += v[x];
+    return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
+std::vector<double> percentiles_of(std::span<const float> v, const std::vector<double>& qs) {
     if (v.empty()) return std::vector<double>(qs.size(), 0.0);
     std::vector<std::size_t> ranks;
     for (double q : qs) {
@@ -207,6 +253,15 @@ std::vector<double> percentiles(const std::vector<float>& v, const std::vector<d
     return out;
 }
 
+}  // namespace
+
+std::vector<double> percentiles(const std::vector<float>& v, const std::vector<double>& qs) {
+    return percentiles_of(v, qs);
+}
+
+// One pass over the rows of both images: each row is split into planes once
+// and feeds the error sums, SSIM and LDR-FLIP (HDR-FLIP, several exposures
+// over the whole image, runs after it).
 Comparison compare(const ImageRgbF& student, const ImageRgbF& reference,
                    const CompareOptions& options) {
     if (student.width() != reference.width() || student.height() != reference.height())
@@ -214,11 +269,11 @@ Comparison compare(const ImageRgbF& student, const ImageRgbF& reference,
                                           student.width(), student.height(), reference.width(),
                                           reference.height()));
     const std::size_t n = reference.pixels().size();
-    std::size_t bad_reference = 0;
-    for (const RgbF& p : reference.pixels()) bad_reference += finite(p) ? 0 : 1;
-    if (bad_reference > 0)
-        throw gfx::InputError(fmt::format("the reference image has {} pixel{} with NaN or Inf",
-                                          bad_reference, bad_reference == 1 ? "" : "s"));
+    auto reject_reference = [&] {
+        const std::size_t bad = count_nonfinite(reference);
+        throw gfx::InputError(fmt::format("the reference image has {} pixel{} with NaN or Inf", bad,
+                                          bad == 1 ? "" : "s"));
+    };
 
     Comparison result;
     Metrics& m = result.metrics;
@@ -230,58 +285,115 @@ Comparison compare(const ImageRgbF& student, const ImageRgbF& reference,
         m.psnr = std::numeric_limits<double>::infinity();
         return result;
     }
+    const int w = m.width, h = m.height;
+    const bool ldr_flip = options.compute_flip && !options.hdr;
 
-    // Non-finite student pixels read as black everywhere below.
-    std::vector<std::size_t> nonfinite;
-    for (std::size_t i = 0; i < n; ++i)
-        if (!finite(student.pixels()[i])) nonfinite.push_back(i);
-    m.nonfinite_pixels = nonfinite.size();
-    ImageRgbF cleaned;
-    if (!nonfinite.empty()) {
-        cleaned = student;
-        for (std::size_t i : nonfinite) cleaned.pixels()[i] = RgbF(0.0f);
+    // HDR: one exposure range from the reference serves FLIP and SSIM.
+    FlipOptions flip = options.flip;
+    if (options.hdr && !flip.exposures) {
+        if (count_nonfinite(reference) > 0) reject_reference();
+        flip.exposures = flip_exposure_range(reference, flip.tone_mapper, flip.max_exposures);
     }
-    const ImageRgbF& s = *(nonfinite.empty() ? &student : &cleaned);  // no copy either way
+    const float hdr_scale =
+        options.hdr ? static_cast<float>(std::exp2(0.5 * (flip.exposures->start + flip.exposures->stop)))
+                    : 1.0f;
 
-    // Per-pixel differences, in metric units (8-bit steps for LDR), a row at
-    // a time through error_row.
-    const double unit = options.hdr ? 1.0 : 255.0;
-    result.error_map = ImageF(m.width, m.height);
-    ErrorSums sums;
-    WorstList worst(static_cast<std::size_t>(std::max(0, options.worst_count)));
-    const int w = m.width;
-    const std::size_t padded = static_cast<std::size_t>((w + simd::lanes - 1) / simd::lanes) *
-                               static_cast<std::size_t>(simd::lanes);
-    std::vector<float> rows(7 * padded, 0.0f);  // student R G B, reference R G B, error
-    float* st[3] = {rows.data(), rows.data() + padded, rows.data() + 2 * padded};
-    float* rf[3] = {rows.data() + 3 * padded, rows.data() + 4 * padded, rows.data() + 5 * padded};
-    float* err = rows.data() + 6 * padded;
-    const float tolerance = static_cast<float>(std::min(options.tolerance, 3.0e38));
-    std::size_t next_bad = 0;
-    for (int y = 0; y < m.height; ++y) {
-        const RgbF* a = &s.at(0, y);
-        const RgbF* b = &reference.at(0, y);
-        for (int x = 0; x < w; ++x)
-            for (int c = 0; c < 3; ++c) {
-                st[c][x] = a[x][c];
-                rf[c][x] = b[x][c];
-            }
-        error_row(st, rf, static_cast<int>(padded), static_cast<float>(unit), !options.hdr,
-                  tolerance, err, sums);
-        const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-        for (int x = 0; x < w; ++x) {
-            const std::size_t i = base + static_cast<std::size_t>(x);
-            double pixel = err[x];
-            if (next_bad < nonfinite.size() && nonfinite[next_bad] == i) {
-                ++next_bad;
-                pixel = std::numeric_limits<double>::infinity();
-                ++sums.failing;  // read as black, maybe within tolerance, but never passing
-                if (err[x] > tolerance) --sums.failing;
-            }
-            result.error_map.pixels()[i] = static_cast<float>(pixel);
-            worst.offer(pixel, i);
+    std::optional<FlipStream> flip_stream;
+    if (ldr_flip) flip_stream.emplace(w, h, flip.pixels_per_degree);
+    std::optional<SsimStream> ssim_stream;
+    if (options.compute_ssim) ssim_stream.emplace(w, h);
+
+    // The FLIP map: returned, or (compare_images) in memory kept per thread,
+    // so that a grader's hundreds of comparisons do not each fault in 4 bytes
+    // a pixel of fresh pages.
+    thread_local std::vector<float> scratch_map;
+    float* flip_values = nullptr;
+    if (options.compute_flip) {
+        if (options.keep_flip_map) {
+            result.flip_map = ImageF(w, h);
+            flip_values = result.flip_map.pixels().data();
+        } else {
+            if (scratch_map.size() < n) scratch_map.resize(n);
+            flip_values = scratch_map.data();
         }
     }
+    if (options.keep_error_map) result.error_map = ImageF(w, h);
+
+    const double unit = options.hdr ? 1.0 : 255.0;
+    const float tolerance = static_cast<float>(std::min(options.tolerance, 3.0e38));
+    ErrorSums sums;
+    WorstList worst(static_cast<std::size_t>(std::max(0, options.worst_count)));
+    const int padded = (w + simd::lanes - 1) / simd::lanes * simd::lanes;
+    const std::size_t np = static_cast<std::size_t>(padded);
+    // Student R G B, reference R G B, error, two grey rows.
+    simd::Buffer<float> rows(9 * np, 0.0f);
+    float* st[3] = {rows.data(), rows.data() + np, rows.data() + 2 * np};
+    float* rf[3] = {rows.data() + 3 * np, rows.data() + 4 * np, rows.data() + 5 * np};
+    float* err = rows.data() + 6 * np;
+    float* grey_s = rows.data() + 7 * np;
+    float* grey_r = rows.data() + 8 * np;
+
+    // Non-finite student pixels read as black everywhere; their indices, in
+    // order, for the error map, the FLIP map and the worst list.
+    std::vector<std::size_t> nonfinite;
+    ImageRgbF cleaned;  // HDR-FLIP reads whole images: the student's, cleaned, if need be
+    double flip_total = 0;
+    std::size_t flip_bad = 0;  // the next entry of `nonfinite` that FLIP has not yet seen
+    auto take_flip_row = [&](int y, const float* values) {
+        float* out = flip_values + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+        std::copy(values, values + w, out);
+        const std::size_t end = static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(w);
+        for (; flip_bad < nonfinite.size() && nonfinite[flip_bad] < end; ++flip_bad)
+            out[nonfinite[flip_bad] - (end - static_cast<std::size_t>(w))] = 1.0f;
+        flip_total += sum_row(out, w);
+    };
+
+    for (int y = 0; y < h; ++y) {
+        const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+        deinterleave(&reference.at(0, y), w, rf);
+        if (any_nonfinite(rf, padded)) reject_reference();
+        deinterleave(&student.at(0, y), w, st);
+        const std::size_t bad_before = nonfinite.size();
+        if (any_nonfinite(st, padded))
+            for (int x = 0; x < w; ++x)
+                if (!finite(student.at(x, y))) {
+                    nonfinite.push_back(base + static_cast<std::size_t>(x));
+                    for (int c = 0; c < 3; ++c) st[c][x] = 0.0f;
+                }
+
+        error_row(st, rf, padded, static_cast<float>(unit), !options.hdr, tolerance, err, sums);
+        for (std::size_t k = bad_before; k < nonfinite.size(); ++k) {
+            const std::size_t x = nonfinite[k] - base;
+            // Read as black, maybe within tolerance, but never passing.
+            if (!(err[x] > tolerance)) ++sums.failing;
+            err[x] = std::numeric_limits<float>::infinity();
+            sums.row_max = err[x];
+        }
+        if (options.keep_error_map) std::copy(err, err + w, &result.error_map.at(0, y));
+        if (!worst.full() || sums.row_max > worst.threshold())
+            for (int x = 0; x < w; ++x) worst.offer(err[x], base + static_cast<std::size_t>(x));
+
+        if (ssim_stream) {
+            if (options.hdr) {
+                hdr_luminance_row(&student.at(0, y), w, hdr_scale, grey_s);
+                for (std::size_t k = bad_before; k < nonfinite.size(); ++k)
+                    grey_s[nonfinite[k] - base] = gfx::srgb_encode(tone_map(0.0f, ToneMapper::aces));
+                hdr_luminance_row(&reference.at(0, y), w, hdr_scale, grey_r);
+            } else {
+                ldr_luminance_row(st, padded, grey_s);
+                ldr_luminance_row(rf, padded, grey_r);
+            }
+            ssim_stream->push(grey_s, grey_r);
+        }
+        if (flip_stream) {
+            flip_stream->push(st, rf);
+            int row = 0;
+            const float* values = nullptr;
+            while (flip_stream->pop(row, values)) take_flip_row(row, values);
+        }
+    }
+    m.nonfinite_pixels = nonfinite.size();
+
     m.failing_pixels = sums.failing;
     const double count = static_cast<double>(n);
     for (std::size_t c = 0; c < 3; ++c) {
@@ -311,30 +423,19 @@ Comparison compare(const ImageRgbF& student, const ImageRgbF& reference,
         m.worst.push_back(std::move(p));
     }
 
-    // HDR: one exposure range from the reference serves FLIP and SSIM.
-    FlipOptions flip = options.flip;
-    if (options.hdr && !flip.exposures)
-        flip.exposures = flip_exposure_range(reference, flip.tone_mapper, flip.max_exposures);
-
-    if (options.compute_ssim) {
-        float scale = 1.0f;
-        if (options.hdr)
-            scale =
-                static_cast<float>(std::exp2(0.5 * (flip.exposures->start + flip.exposures->stop)));
-        m.ssim = detail::ssim_rows(m.width, m.height, [&](int row, float* x, float* y) {
-            ssim_luminance_row(s, row, options.hdr, scale, x);
-            ssim_luminance_row(reference, row, options.hdr, scale, y);
-        });
-    }
+    if (ssim_stream) m.ssim = ssim_stream->mean();
 
     if (options.compute_flip) {
-        result.flip_map = options.hdr ? flip_hdr(s, reference, flip)
-                                      : flip_ldr(s, reference, flip.pixels_per_degree);
-        for (std::size_t i : nonfinite) result.flip_map.pixels()[i] = 1.0f;
-        double total = 0;
-        for (float v : result.flip_map.pixels()) total += v;
-        m.flip_mean = total / count;
-        const auto p = percentiles(result.flip_map.pixels(), {50.0, 95.0, 99.0});
+        if (options.hdr) {
+            if (!nonfinite.empty()) {
+                cleaned = student;
+                for (std::size_t i : nonfinite) cleaned.pixels()[i] = RgbF(0.0f);
+            }
+            const ImageF map = flip_hdr(nonfinite.empty() ? student : cleaned, reference, flip);
+            for (int y = 0; y < h; ++y) take_flip_row(y, &map.at(0, y));
+        }
+        m.flip_mean = flip_total / count;
+        const auto p = percentiles_of(std::span<const float>(flip_values, n), {50.0, 95.0, 99.0});
         m.flip_p50 = p[0];
         m.flip_p95 = p[1];
         m.flip_p99 = p[2];
@@ -344,9 +445,11 @@ Comparison compare(const ImageRgbF& student, const ImageRgbF& reference,
 
 Metrics compare_images(const ImageRgbF& student, const ImageRgbF& reference,
                        const CompareOptions& options) {
-    return compare(student, reference, options).metrics;
+    CompareOptions o = options;
+    o.keep_flip_map = false;
+    o.keep_error_map = false;
+    return compare(student, reference, o).metrics;
 }
-
 namespace {
 
 // matplotlib's magma and viridis (CC0) at t = i / 32, i = 0..32, sRGB.

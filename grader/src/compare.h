@@ -47,12 +47,15 @@ struct CompareOptions {
     FlipOptions flip;      // viewing conditions, HDR tone mapper
     bool compute_flip = true;
     bool compute_ssim = true;
+    // Which per-pixel maps compare() returns (compare_images: none).
+    bool keep_flip_map = true;
+    bool keep_error_map = true;
 };
 
 struct Comparison {
     Metrics metrics;
-    ImageF flip_map;   // per-pixel FLIP in [0, 1] (empty if not computed)
-    ImageF error_map;  // per-pixel largest channel difference, in metric units
+    ImageF flip_map;   // per-pixel FLIP in [0, 1] (empty if not computed or not kept)
+    ImageF error_map;  // per-pixel largest channel difference, in metric units (empty if not kept)
 };
 
 // All metrics plus the per-pixel maps (for heat maps).

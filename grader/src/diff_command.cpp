@@ -164,6 +164,8 @@ int run_diff(const DiffOptions& o, std::ostream& out, std::ostream& err) {
         co.tolerance = o.tolerance;
         co.worst_count = o.worst_count;
         co.flip.pixels_per_degree = o.pixels_per_degree;
+        co.keep_flip_map = o.flip_map || (o.heatmap && o.heatmap_source == HeatMapSource::flip);
+        co.keep_error_map = o.heatmap && o.heatmap_source == HeatMapSource::error;
         current = o.reference;  // compare() rejects only a reference with NaN or Inf
         const Comparison c = compare(student, reference, co);
         const Metrics& m = c.metrics;

@@ -284,16 +284,10 @@ constexpr int lanes = simd::lanes;
 
 int round_up(int n) { return (n + lanes - 1) / lanes * lanes; }
 
-// How an image row becomes linear RGB in [0, 1]: sRGB decoding (LDR), or
-// exposure scaling and a tone curve (one HDR-FLIP exposure).
-struct Transfer {
-    bool srgb = true;
-    float scale = 1.0f;
-    float k[6] = {};
-};
+using Transfer = detail::FlipTransfer;
 
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void transfer_row(float* r, float* g, float* b,
-                                                                      int n, const Transfer& t) {
+[[gnu::target_clones("arch=x86-64-v3", "default")]] void transfer_row(float* c, int n,
+                                                                      const Transfer& t) {
     // Constants into locals first: the stores below could alias `t` as far
     // as the compiler knows, which would reload them in every iteration.
     const bool srgb = t.srgb;
@@ -303,22 +297,20 @@ struct Transfer {
     const V8 knee = simd::broadcast(0.04045f), inv_slope = simd::broadcast(1.0f / 12.92f);
     const V8 offset = simd::broadcast(0.055f), inv_scale = simd::broadcast(1.0f / 1.055f);
     const V8 gamma = simd::broadcast(2.4f);
-    for (float* c : {r, g, b}) {
-        for (int x = 0; x < n; x += lanes) {
-            V8 v = simd::load(c + x);
-            if (srgb) {
-                // NaN and negative values read as 0, values above 1 as 1.
-                v = simd::clamp(v, 0.0f, 1.0f);
-                const V8 high = simd::pow((v + offset) * inv_scale, gamma);
-                v = simd::select(v <= knee, v * inv_slope, high);
-            } else {
-                const V8 e = simd::clamp(v * scale, 0.0f, tone_input_cap);
-                const V8 num = (k[0] * e + k[1]) * e + k[2];
-                const V8 den = (k[3] * e + k[4]) * e + k[5];
-                v = simd::clamp(num / den, 0.0f, 1.0f);
-            }
-            simd::store(c + x, v);
+    for (int x = 0; x < n; x += lanes) {
+        V8 v = simd::load(c + x);
+        if (srgb) {
+            // NaN and negative values read as 0, values above 1 as 1.
+            v = simd::clamp(v, 0.0f, 1.0f);
+            const V8 high = simd::pow((v + offset) * inv_scale, gamma);
+            v = simd::select(v <= knee, v * inv_slope, high);
+        } else {
+            const V8 e = simd::clamp(v * scale, 0.0f, tone_input_cap);
+            const V8 num = (k[0] * e + k[1]) * e + k[2];
+            const V8 den = (k[3] * e + k[4]) * e + k[5];
+            v = simd::clamp(num / den, 0.0f, 1.0f);
         }
+        simd::store(c + x, v);
     }
 }
 
@@ -336,15 +328,6 @@ struct Transfer {
     bool ok = true;
     for (int i = 0; i < lanes; ++i) ok &= all[i] != 0;
     return ok;
-}
-
-bool quantised_tail(const float* v, int n, int* q) {
-    for (int x = 0; x < n; ++x) {
-        const float c = v[x] > 0.0f ? std::min(v[x], 1.0f) : 0.0f;
-        q[x] = static_cast<int>(c * 255.0f + 0.5f);
-        if (static_cast<float>(q[x]) / 255.0f != v[x]) return false;
-    }
-    return true;
 }
 
 // Linear RGB to YCxCz, and the achromatic value (Y + 16) / 116 = Y / Yn
@@ -483,9 +466,8 @@ struct Remap {
 
 // Runs one image through both FLIP pipelines, streaming rows: each row is
 // converted, filtered horizontally into a ring of the last 2R + 1 rows, and
-// as soon as the rows below it are in, filtered vertically and handed to
-// `sink(row, outputs)` (n_outputs rows of padded_width() floats). No
-// full-size intermediate planes.
+// as soon as the rows below it are in, filtered vertically and handed on as
+// n_outputs rows of padded_width() floats. No full-size intermediate planes.
 class FlipPipeline {
   public:
     FlipPipeline(const FlipKernels& k, int width, int height)
@@ -494,7 +476,7 @@ class FlipPipeline {
           h_(height),
           depth_(2 * k.max_radius + 1),
           stride_(static_cast<std::size_t>(round_up(width))) {
-        padded_stride_ = stride_ + static_cast<std::size_t>(2 * k_.max_radius);
+        padded_stride_ = round_up(stride_ + static_cast<std::size_t>(2 * k_.max_radius));
         padded_.resize(4 * padded_stride_);
         linear_.resize(3 * stride_);
         // Ring rows 64 bytes longer than the padded width: the vertical pass
@@ -504,21 +486,23 @@ class FlipPipeline {
         ring_.resize(static_cast<std::size_t>(n_ring * depth_) * ring_stride_);
         vertical_.resize(n_vertical * stride_);
         outputs_.resize(n_outputs * stride_);
+        q_.resize(stride_);
         rows_.resize(static_cast<std::size_t>(depth_));
         // sRGB decoding of the 256 values q / 255 that 8-bit inputs hold,
         // through transfer_row itself: rows of such values read the table
         // and get the very same numbers as the vector code would give.
-        std::vector<float> q(3 * 256);
+        simd::Buffer<float> q(256);
         for (int i = 0; i < 256; ++i) q[static_cast<std::size_t>(i)] = static_cast<float>(i) / 255.0f;
-        transfer_row(q.data(), q.data() + 256, q.data() + 512, 256, Transfer{});
+        transfer_row(q.data(), 256, Transfer{});
         std::copy(q.begin(), q.begin() + 256, srgb_table_.begin());
     }
 
     int padded_width() const { return static_cast<int>(stride_); }
 
-    // Feeds source row s (rows go in order 0, 1, ...).
-    void push(const ImageRgbF& image, int s, const Transfer& transfer) {
-        horizontal(image, s, transfer);
+    // Feeds source row s (rows go in order 0, 1, ...) as planar R, G, B rows
+    // of padded_width() values, the lanes past the width 0.
+    void push(const float* const* rgb, int s, const Transfer& transfer) {
+        horizontal(rgb, s, transfer);
     }
     // Whether output row y can be made once source rows up to s are in.
     bool ready(int y, int s) const { return y < h_ && std::min(y + k_.max_radius, h_ - 1) <= s; }
@@ -540,35 +524,32 @@ class FlipPipeline {
         return ring_.data() + static_cast<std::size_t>(map * depth_ + slot) * ring_stride_;
     }
 
-    void horizontal(const ImageRgbF& image, int s, const Transfer& transfer) {
+    // One plane of a row to linear values in `linear`.
+    void to_linear(const float* in, float* linear, const Transfer& transfer) {
+        const int n = padded_width();
+        // Rows of 8-bit values (every one some q / 255) read the table.
+        if (transfer.srgb && quantised_row(in, n, q_.data())) {
+            for (int x = 0; x < n; ++x) linear[x] = srgb_table_[static_cast<std::size_t>(q_[x])];
+            return;
+        }
+        std::copy(in, in + n, linear);
+        transfer_row(linear, n, transfer);
+    }
+
+    void horizontal(const float* const* rgb, int s, const Transfer& transfer) {
         float* lr = linear_.data();
         float* lg = lr + stride_;
         float* lb = lg + stride_;
-        const RgbF* in = &image.at(0, s);
-        const int n = padded_width();
-        static_assert(sizeof(RgbF) == 3 * sizeof(float), "RgbF rows read as float rows");
-        const int valid = 3 * w_ / lanes * lanes;  // the whole vectors of the row
-        const float* flat = &in[0].r;
-        int* qr = q_.data();
-        // Rows of 8-bit values (every one some q / 255) read the table.
-        if (transfer.srgb && quantised_row(flat, valid, qr) &&
-            quantised_tail(flat + valid, 3 * w_ - valid, qr + valid)) {
-            for (int x = 0; x < w_; ++x) {
-                lr[x] = srgb_table_[static_cast<std::size_t>(qr[3 * x])];
-                lg[x] = srgb_table_[static_cast<std::size_t>(qr[3 * x + 1])];
-                lb[x] = srgb_table_[static_cast<std::size_t>(qr[3 * x + 2])];
-            }
-        } else {
-            for (int x = 0; x < w_; ++x) {
-                lr[x] = in[x].r;
-                lg[x] = in[x].g;
-                lb[x] = in[x].b;
-            }
-            transfer_row(lr, lg, lb, n, transfer);
-        }
+        to_linear(rgb[0], lr, transfer);
+        to_linear(rgb[1], lg, transfer);
+        to_linear(rgb[2], lb, transfer);
 
         const int r = k_.max_radius;
-        float* py = padded_.data();
+        const int n = padded_width();
+        // Each padded row starts r floats before a 32-byte boundary, so that
+        // the image's own values are aligned.
+        const std::size_t lead = static_cast<std::size_t>(round_up(r) - r);
+        float* py = padded_.data() + lead;
         float* pcx = py + padded_stride_;
         float* pcz = pcx + padded_stride_;
         float* pa = pcz + padded_stride_;
@@ -621,43 +602,109 @@ class FlipPipeline {
     const FlipKernels& k_;
     int w_, h_, depth_;
     std::size_t stride_, padded_stride_ = 0, ring_stride_ = 0;
-    std::vector<float> padded_, linear_, ring_, vertical_, outputs_;
-    std::vector<int> q_ = std::vector<int>(3 * static_cast<std::size_t>(w_));
+    simd::Buffer<float> padded_, linear_, ring_, vertical_, outputs_;
+    simd::Buffer<int> q_;
     std::array<float, 256> srgb_table_{};
     std::vector<const float*> rows_;
     float* out_[n_outputs] = {};
 };
 
-// LDR-FLIP of two images, each converted to linear RGB by `transfer`.
-// `store(row, values)` gets each row of the map.
-// LDR-FLIP of two images, each converted to linear RGB by `transfer`.
-// The two pipelines run in lockstep, so that each map row is made as soon as
-// both images' rows are; `store(row, values)` gets it.
-template <class Store>
-void flip_linear(const ImageRgbF& test, const ImageRgbF& reference, const FlipKernels& kernels,
-                 const Transfer& transfer, Store&& store) {
-    const int h = reference.height();
-    FlipPipeline ref(kernels, reference.width(), h);
-    FlipPipeline tst(kernels, reference.width(), h);
-    const int n = ref.padded_width();
-
+Remap make_remap() {
     const auto green = hunt_lab(0, 1, 0);
     const auto blue = hunt_lab(0, 0, 1);
     const double c_max = std::pow(hyab(green, blue), q_c);
-    const Remap remap{static_cast<float>(p_c * c_max), static_cast<float>(p_t / (p_c * c_max)),
-                      static_cast<float>((1.0 - p_t) / (c_max - p_c * c_max))};
     static_assert(q_f == 0.5, "the feature exponent is applied as a square root");
-    std::vector<float> row(static_cast<std::size_t>(n));
-    int next = 0;
-    for (int s = 0; s < h; ++s) {
-        ref.push(reference, s, transfer);
-        tst.push(test, s, transfer);
-        for (; ref.ready(next, s); ++next) {
-            const float* const* r = ref.emit(next);
-            const float* const* t = tst.emit(next);
-            flip_row(r, t, n, remap, row.data());
-            store(next, row.data());
-        }
+    return {static_cast<float>(p_c * c_max), static_cast<float>(p_t / (p_c * c_max)),
+            static_cast<float>((1.0 - p_t) / (c_max - p_c * c_max))};
+}
+
+}  // namespace
+
+// Both images' pipelines in lockstep, so that each map row is made as soon
+// as both images' rows are in.
+struct FlipStream::Pipelines {
+    Pipelines(int w, int h, double ppd, const Transfer& t)
+        : kernels(make_kernels(ppd)),
+          transfer(t),
+          remap(make_remap()),
+          height(h),
+          test(kernels, w, h),
+          reference(kernels, w, h),
+          row(static_cast<std::size_t>(reference.padded_width())) {}
+    FlipKernels kernels;
+    Transfer transfer;
+    Remap remap;
+    int height;
+    FlipPipeline test, reference;
+    simd::Buffer<float> row;
+    int pushed = 0;  // source rows in
+    int next = 0;    // the next map row to make
+};
+
+FlipStream::FlipStream(int width, int height, double pixels_per_degree)
+    : FlipStream(width, height, pixels_per_degree, Transfer{}) {}
+
+FlipStream::FlipStream(int width, int height, double pixels_per_degree, const Transfer& transfer) {
+    if (width <= 0 || height <= 0) throw std::invalid_argument("FLIP: empty image");
+    p_ = std::make_unique<Pipelines>(width, height, pixels_per_degree, transfer);
+}
+
+FlipStream::~FlipStream() = default;
+
+int FlipStream::padded_width() const { return p_->reference.padded_width(); }
+
+void FlipStream::push(const float* const* test_rgb, const float* const* reference_rgb) {
+    if (p_->pushed >= p_->height) throw std::logic_error("FLIP: more rows than the image has");
+    p_->test.push(test_rgb, p_->pushed, p_->transfer);
+    p_->reference.push(reference_rgb, p_->pushed, p_->transfer);
+    ++p_->pushed;
+}
+
+bool FlipStream::pop(int& row, const float*& values) {
+    Pipelines& p = *p_;
+    if (p.pushed == 0 || !p.reference.ready(p.next, p.pushed - 1)) return false;
+    const float* const* r = p.reference.emit(p.next);
+    const float* const* t = p.test.emit(p.next);
+    flip_row(r, t, p.reference.padded_width(), p.remap, p.row.data());
+    row = p.next++;
+    values = p.row.data();
+    return true;
+}
+
+namespace {
+
+// Planar rows of an interleaved image, padded with zeros to `padded`.
+class PlanarRows {
+  public:
+    PlanarRows(int width, int padded) : w_(width), n_(static_cast<std::size_t>(padded)), buf_(3 * n_, 0.0f) {}
+    const float* const* operator()(const ImageRgbF& image, int y) {
+        const RgbF* in = &image.at(0, y);
+        for (int c = 0; c < 3; ++c) planes_[c] = buf_.data() + static_cast<std::size_t>(c) * n_;
+        for (int x = 0; x < w_; ++x)
+            for (int c = 0; c < 3; ++c) planes_[c][x] = in[x][c];
+        return planes_;
+    }
+
+  private:
+    int w_;
+    std::size_t n_;
+    simd::Buffer<float> buf_;
+    float* planes_[3] = {};
+};
+
+// FLIP of two images, each converted to linear RGB by `transfer`;
+// `store(row, values)` gets each row of the map.
+template <class Store>
+void flip_linear(const ImageRgbF& test, const ImageRgbF& reference, double ppd,
+                 const Transfer& transfer, Store&& store) {
+    FlipStream stream(reference.width(), reference.height(), ppd, transfer);
+    PlanarRows test_rows(reference.width(), stream.padded_width());
+    PlanarRows reference_rows(reference.width(), stream.padded_width());
+    for (int s = 0; s < reference.height(); ++s) {
+        stream.push(test_rows(test, s), reference_rows(reference, s));
+        int y = 0;
+        const float* values = nullptr;
+        while (stream.pop(y, values)) store(y, values);
     }
 }
 
@@ -674,9 +721,8 @@ ImageF flip_ldr(const ImageRgbF& test, const ImageRgbF& reference, double ppd) {
     check_sizes(test, reference);
     ImageF map(reference.width(), reference.height());
     if (map.empty()) return map;
-    const FlipKernels kernels = make_kernels(ppd);
     const int w = reference.width();
-    flip_linear(test, reference, kernels, Transfer{},
+    flip_linear(test, reference, ppd, Transfer{},
                 [&](int y, const float* row) { std::copy(row, row + w, &map.at(0, y)); });
     return map;
 }
@@ -730,7 +776,6 @@ ImageF flip_hdr(const ImageRgbF& test, const ImageRgbF& reference, const FlipOpt
     check_sizes(test, reference);
     ImageF map(reference.width(), reference.height(), 0.0f);
     if (map.empty()) return map;
-    const FlipKernels kernels = make_kernels(options.pixels_per_degree);
     const ExposureRange range =
         options.exposures
             ? *options.exposures
@@ -744,7 +789,7 @@ ImageF flip_hdr(const ImageRgbF& test, const ImageRgbF& reference, const FlipOpt
     const int w = reference.width();
     for (int i = 0; i < count; ++i) {
         transfer.scale = static_cast<float>(std::exp2(range.start + i * step));
-        flip_linear(test, reference, kernels, transfer, [&](int y, const float* row) {
+        flip_linear(test, reference, options.pixels_per_degree, transfer, [&](int y, const float* row) {
             float* out = &map.at(0, y);
             for (int x = 0; x < w; ++x) out[x] = std::max(out[x], row[x]);
         });

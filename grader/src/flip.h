@@ -49,6 +49,7 @@
 // gives c_start = c_stop = 0. N is capped at FlipOptions::max_exposures.
 #include <gfx/image.h>
 
+#include <memory>
 #include <optional>
 
 namespace gfx::grade {
@@ -91,5 +92,44 @@ ExposureRange flip_exposure_range(const ImageRgbF& reference, ToneMapper tone_ma
 
 // T(x) clamped to [0, 1] for an exposure-compensated, non-negative value.
 float tone_map(float x, ToneMapper tone_mapper);
+
+namespace detail {
+// How the rows fed to a FlipStream become linear RGB in [0, 1]: sRGB
+// decoding (LDR-FLIP), or exposure scaling and a tone curve
+// (k0 x^2 + k1 x + k2) / (k3 x^2 + k4 x + k5) (one HDR-FLIP exposure).
+struct FlipTransfer {
+    bool srgb = true;
+    float scale = 1.0f;
+    float k[6] = {};
+};
+}  // namespace detail
+
+// LDR-FLIP of two images fed a row at a time, so that a caller that reads
+// its images row by row anyway (compare.cpp) needs neither a planar copy
+// nor a second pass: push() source rows 0, 1, ... of both images, then
+// pop() every map row that those rows completed (row y needs the source rows
+// down to y + R, R the filters' radius, ~10 pixels at the default ppd). The
+// map values equal flip_ldr's.
+class FlipStream {
+  public:
+    FlipStream(int width, int height, double pixels_per_degree = default_pixels_per_degree());
+    FlipStream(int width, int height, double pixels_per_degree, const detail::FlipTransfer& transfer);
+    ~FlipStream();
+    FlipStream(const FlipStream&) = delete;
+    FlipStream& operator=(const FlipStream&) = delete;
+
+    // Row length of the rows pushed and popped: the width rounded up to 8.
+    int padded_width() const;
+    // The next source row of each image, as three planar rows (R, G, B) of
+    // padded_width() sRGB-encoded values, the lanes past the width 0.
+    void push(const float* const* test_rgb, const float* const* reference_rgb);
+    // The next finished map row, if the rows pushed so far complete one: its
+    // index and padded_width() values (valid until the next push or pop).
+    bool pop(int& row, const float*& values);
+
+  private:
+    struct Pipelines;
+    std::unique_ptr<Pipelines> p_;
+};
 
 }  // namespace gfx::grade

@@ -22,6 +22,7 @@ void score_case(const CaseSpec& spec, const ImageRgbF& student, const ImageRgbF&
     CompareOptions options;
     options.hdr = spec.format != "png";
     options.tolerance = spec.tolerance.tolerance;
+    options.keep_error_map = !options.compute_flip;  // the heat map's source
     Comparison cmp = compare(student, reference, options);
     const Metrics& m = cmp.metrics;
     out.metrics = m;

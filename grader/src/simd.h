@@ -7,8 +7,11 @@
 // start-up. The two differ only in rounding where a multiply-add is fused,
 // ~1e-7 relative per operation; on one machine the results are always the
 // same.
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <new>
+#include <vector>
 
 // The vectors never cross a function boundary that is not inlined, so the
 // ABI note GCC gives for 32-byte vectors without AVX does not apply. (The
@@ -17,6 +20,24 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace gfx::grade::simd {
+
+// Storage for rows that the loops read a vector at a time: 64-byte aligned,
+// so that an aligned vector never straddles two cache lines (malloc gives
+// 16 bytes, with which every other 32-byte load would).
+template <class T>
+struct AlignedAllocator {
+    using value_type = T;
+    static constexpr std::align_val_t alignment{64};
+    AlignedAllocator() = default;
+    template <class U>
+    AlignedAllocator(const AlignedAllocator<U>&) {}
+    T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), alignment)); }
+    void deallocate(T* p, std::size_t) { ::operator delete(p, alignment); }
+    template <class U>
+    bool operator==(const AlignedAllocator<U>&) const { return true; }
+};
+template <class T>
+using Buffer = std::vector<T, AlignedAllocator<T>>;
 
 typedef float V8 __attribute__((vector_size(32)));
 typedef std::int32_t I8 __attribute__((vector_size(32)));

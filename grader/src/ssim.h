@@ -23,6 +23,7 @@
 #include <gfx/image.h>
 
 #include <functional>
+#include <memory>
 
 namespace gfx::grade {
 
@@ -43,6 +44,24 @@ double ssim(const ImageF& x, const ImageF& y, const SsimOptions& options = {});
 // Rec. 709 luma weights on the given (not linearised) values, the grey image
 // that SSIM is computed on: Y = 0.2126 R + 0.7152 G + 0.0722 B.
 ImageF luminance(const ImageRgbF& image);
+
+// SSIM of two grey images fed a row at a time (the same result as ssim()):
+// push() rows 0 .. height - 1 of both, then mean().
+class SsimStream {
+  public:
+    SsimStream(int width, int height, const SsimOptions& options = {});
+    ~SsimStream();
+    SsimStream(const SsimStream&) = delete;
+    SsimStream& operator=(const SsimStream&) = delete;
+    // The next row of x and of y, width values each.
+    void push(const float* x, const float* y);
+    // Mean SSIM once every row is in.
+    double mean() const;
+
+  private:
+    struct State;
+    std::unique_ptr<State> s_;
+};
 
 namespace detail {
 // ssim() on two w x h grey images made row by row, so that neither is
