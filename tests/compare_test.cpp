@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "convolve.h"
 #include "diff_command.h"
 #include "flip.h"
 #include "ssim.h"
@@ -522,4 +523,18 @@ TEST_CASE("compare: a NaN in the reference's last row is found, whatever the opt
             CHECK_THROWS_WITH(compare_images(test_image(20, 20), ref, o),
                               "the reference image has 1 pixel with NaN or Inf");
         }
+}
+
+TEST_CASE("filters: the 16-float (AVX-512) code gives the 8-float code's values", "[compare][flip]") {
+    // On a CPU without AVX-512 both runs take the 8-float code.
+    const ImageRgbF a = test_image(131, 37);  // a width with a scalar tail for either
+    const ImageRgbF b = noisy(a, 40, 11);
+    const ImageF wide = flip_ldr(b, a);
+    const double wide_ssim = compare_images(b, a).ssim;
+    detail::narrow_vectors_only = true;
+    const ImageF narrow = flip_ldr(b, a);
+    const double narrow_ssim = compare_images(b, a).ssim;
+    detail::narrow_vectors_only = false;
+    CHECK(wide.pixels() == narrow.pixels());
+    CHECK(wide_ssim == narrow_ssim);
 }

@@ -28,85 +28,101 @@ Kernel1D gaussian_kernel(double sigma, int radius) {
 
 namespace {
 
-// Four vectors of 32 bytes (8 floats or 4 doubles) of outputs at a time: the
+// Four vectors (of 8 or 16 floats, or 4 doubles) of outputs at a time: the
 // accumulators stay in registers while the taps are swept. The tail of a
 // row goes through the scalar loops, which do the same operations in the
-// same order.
-template <class T>
-struct Lanes;
-template <>
-struct Lanes<float> {
-    using V = simd::V8;
-};
-template <>
-struct Lanes<double> {
-    using V = simd::D4;
-};
-template <class T>
-constexpr int lanes = static_cast<int>(sizeof(typename Lanes<T>::V) / sizeof(T));
-template <class T>
-constexpr int block = 4 * lanes<T>;
+// same order, so every output gets the same value whatever the vector width.
+typedef float V16 __attribute__((vector_size(64)));
 
-template <class T>
-[[gnu::always_inline]] inline typename Lanes<T>::V load(const T* p) {
-    typename Lanes<T>::V v;
+template <class V, class T>
+constexpr int width = static_cast<int>(sizeof(V) / sizeof(T));
+
+template <class V, class T>
+[[gnu::always_inline]] inline V load(const T* p) {
+    V v;
     std::memcpy(&v, p, sizeof v);
     return v;
 }
-template <class T>
-[[gnu::always_inline]] inline void store(T* p, typename Lanes<T>::V v) {
+template <class V, class T>
+[[gnu::always_inline]] inline void store(T* p, V v) {
     std::memcpy(p, &v, sizeof v);
 }
-template <class T>
-[[gnu::always_inline]] inline typename Lanes<T>::V splat(T x) {
-    typename Lanes<T>::V v;
-    for (int i = 0; i < lanes<T>; ++i) v[i] = x;
-    return v;
+// x in every lane.
+template <class V, class T>
+[[gnu::always_inline]] inline V splat(T x) {
+    return x - V{};  // x - 0 is x for every x, -0 included
 }
 
-template <bool Even, class T>
-[[gnu::always_inline]] inline void span_block(const T* in, T* out, const T* taps, int radius) {
-    using V = typename Lanes<T>::V;
-    constexpr int n = lanes<T>;
+// The taps as vectors, broadcast once per row: GCC 12 builds a 16-float
+// vector of one value as 16 masked inserts, which inside the tap loops cost
+// more than the arithmetic. w[j] weighs offset j (w[0] the centre, 0 for odd
+// kernels).
+template <class V, class T>
+class TapVectors {
+  public:
+    TapVectors(const T* taps, int radius, bool even) {
+        V* w = radius < local ? local_ : (heap_.resize(static_cast<std::size_t>(radius) + 1), heap_.data());
+        w[0] = splat<V>(even ? taps[radius] : T(0));
+        for (int j = 1; j <= radius; ++j) w[j] = splat<V>(taps[radius + j]);
+        w_ = w;
+    }
+    const V* get() const { return w_; }
+
+  private:
+    static constexpr int local = 32;
+    V local_[local];
+    std::vector<V> heap_;
+    const V* w_ = nullptr;
+};
+
+template <bool Even, class V, class T>
+[[gnu::always_inline]] inline void span_block(const T* in, T* out, const V* w, int radius) {
+    constexpr int n = width<V, T>;
     V acc[4];
-    const V c = splat<T>(Even ? taps[radius] : T(0));
-    for (int q = 0; q < 4; ++q) acc[q] = c * load(in + q * n);
+    for (int q = 0; q < 4; ++q) acc[q] = w[0] * load<V>(in + q * n);
     for (int j = 1; j <= radius; ++j) {
-        const V w = splat<T>(taps[radius + j]);
         for (int q = 0; q < 4; ++q) {
-            const V a = load(in - j + q * n);
-            const V b = load(in + j + q * n);
-            acc[q] += w * (Even ? a + b : b - a);
+            const V a = load<V>(in - j + q * n);
+            const V b = load<V>(in + j + q * n);
+            acc[q] += w[j] * (Even ? a + b : b - a);
         }
     }
     for (int q = 0; q < 4; ++q) store(out + q * n, acc[q]);
 }
 
-template <bool Even, class T>
-[[gnu::always_inline]] inline T span_one(const T* in, const T* taps, int radius) {
-    T acc = (Even ? taps[radius] : T(0)) * in[0];
-    for (int j = 1; j <= radius; ++j)
-        acc += taps[radius + j] * (Even ? in[-j] + in[j] : in[j] - in[-j]);
-    return acc;
+// Keeps the scalar loops' sums one multiply-add per tap, in tap order, as
+// in the vector lanes: without it GCC may vectorise a loop over the taps
+// into separate multiplies and an in-order sum of the products, which
+// rounds differently.
+template <class T>
+[[gnu::always_inline]] inline void in_order(T& acc) {
+    asm("" : "+x"(acc));
 }
 
 template <bool Even, class T>
-[[gnu::always_inline]] inline void across_block(const T* const* rows, int x, T* out, const T* taps,
-                                                int radius) {
-    using V = typename Lanes<T>::V;
-    constexpr int n = lanes<T>;
-    V acc[4];
-    const V c = splat<T>(Even ? taps[radius] : T(0));
-    const T* centre = rows[radius] + x;
-    for (int q = 0; q < 4; ++q) acc[q] = c * load(centre + q * n);
+[[gnu::always_inline]] inline T span_one(const T* in, const T* taps, int radius) {
+    T acc = (Even ? taps[radius] : T(0)) * in[0];
     for (int j = 1; j <= radius; ++j) {
-        const V w = splat<T>(taps[radius + j]);
+        acc += taps[radius + j] * (Even ? in[-j] + in[j] : in[j] - in[-j]);
+        in_order(acc);
+    }
+    return acc;
+}
+
+template <bool Even, class V, class T>
+[[gnu::always_inline]] inline void across_block(const T* const* rows, int x, T* out, const V* w,
+                                                int radius) {
+    constexpr int n = width<V, T>;
+    V acc[4];
+    const T* centre = rows[radius] + x;
+    for (int q = 0; q < 4; ++q) acc[q] = w[0] * load<V>(centre + q * n);
+    for (int j = 1; j <= radius; ++j) {
         const T* above = rows[radius - j] + x;
         const T* below = rows[radius + j] + x;
         for (int q = 0; q < 4; ++q) {
-            const V a = load(above + q * n);
-            const V b = load(below + q * n);
-            acc[q] += w * (Even ? a + b : b - a);
+            const V a = load<V>(above + q * n);
+            const V b = load<V>(below + q * n);
+            acc[q] += w[j] * (Even ? a + b : b - a);
         }
     }
     for (int q = 0; q < 4; ++q) store(out + q * n, acc[q]);
@@ -119,32 +135,39 @@ template <bool Even, class T>
         const T a = rows[radius - j][x];
         const T b = rows[radius + j][x];
         acc += taps[radius + j] * (Even ? a + b : b - a);
+        in_order(acc);
     }
     return acc;
 }
 
-template <class T>
+template <class V, class T>
 [[gnu::always_inline]] inline void span(const T* in, T* out, int n, const T* taps, int r,
                                         bool even) {
+    constexpr int block = 4 * width<V, T>;
+    const TapVectors<V, T> tv(taps, r, even);
+    const V* w = tv.get();
     int x = 0;
     if (even) {
-        for (; x + block<T> <= n; x += block<T>) span_block<true>(in + x, out + x, taps, r);
+        for (; x + block <= n; x += block) span_block<true, V>(in + x, out + x, w, r);
         for (; x < n; ++x) out[x] = span_one<true>(in + x, taps, r);
     } else {
-        for (; x + block<T> <= n; x += block<T>) span_block<false>(in + x, out + x, taps, r);
+        for (; x + block <= n; x += block) span_block<false, V>(in + x, out + x, w, r);
         for (; x < n; ++x) out[x] = span_one<false>(in + x, taps, r);
     }
 }
 
-template <class T>
+template <class V, class T>
 [[gnu::always_inline]] inline void across(const T* const* rows, T* out, int n, const T* taps, int r,
                                           bool even) {
+    constexpr int block = 4 * width<V, T>;
+    const TapVectors<V, T> tv(taps, r, even);
+    const V* w = tv.get();
     int x = 0;
     if (even) {
-        for (; x + block<T> <= n; x += block<T>) across_block<true>(rows, x, out + x, taps, r);
+        for (; x + block <= n; x += block) across_block<true, V>(rows, x, out + x, w, r);
         for (; x < n; ++x) out[x] = across_one<true>(rows, x, taps, r);
     } else {
-        for (; x + block<T> <= n; x += block<T>) across_block<false>(rows, x, out + x, taps, r);
+        for (; x + block <= n; x += block) across_block<false, V>(rows, x, out + x, w, r);
         for (; x < n; ++x) out[x] = across_one<false>(rows, x, taps, r);
     }
 }
@@ -159,25 +182,25 @@ template <bool... Even>
     using V = simd::V8;
     constexpr int K = sizeof...(Even);
     constexpr bool even[K] = {Even...};
-    constexpr int n = 8;
+    constexpr int n = width<V, float>;
     constexpr int q_n = 2;
     V acc[K][q_n];
     const float* centre = rows[radius] + x;
     V cv[q_n];
-    for (int q = 0; q < q_n; ++q) cv[q] = load(centre + q * n);
+    for (int q = 0; q < q_n; ++q) cv[q] = load<V>(centre + q * n);
     for (int i = 0; i < K; ++i) {
-        const V c = splat<float>(even[i] ? taps[i][radius] : 0.0f);
+        const V c = splat<V>(even[i] ? taps[i][radius] : 0.0f);
         for (int q = 0; q < q_n; ++q) acc[i][q] = c * cv[q];
     }
     for (int j = 1; j <= radius; ++j) {
         const float* above = rows[radius - j] + x;
         const float* below = rows[radius + j] + x;
         for (int q = 0; q < q_n; ++q) {
-            const V a = load(above + q * n);
-            const V b = load(below + q * n);
+            const V a = load<V>(above + q * n);
+            const V b = load<V>(below + q * n);
             const V sum = a + b, diff = b - a;
             for (int i = 0; i < K; ++i)
-                acc[i][q] += splat<float>(taps[i][radius + j]) * (even[i] ? sum : diff);
+                acc[i][q] += splat<V>(taps[i][radius + j]) * (even[i] ? sum : diff);
         }
     }
     for (int i = 0; i < K; ++i)
@@ -232,26 +255,64 @@ template <bool... Even>
     multi_any(rows, outs, n, ks, count);
 }
 
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_span(const float* in, float* out,
-                                                                     int n, const Kernel1D& k) {
-    span(in, out, n, k.taps.data(), k.radius, k.symmetry == KernelSymmetry::even);
+namespace {
+
+// 16-float vectors where the CPU has AVX-512 (x86-64-v4: Intel since
+// Skylake-SP, AMD since Zen 4): on Intel each instruction then does twice the
+// work at the same rate. The same operations per output as the 8-float code
+// compiled for x86-64-v3, hence the same values.
+bool wide_vectors() {
+    static const bool wide = [] {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("x86-64-v4") != 0;
+    }();
+    return wide && !detail::narrow_vectors_only;
 }
 
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_across(const float* const* rows,
-                                                                       float* out, int n,
-                                                                       const Kernel1D& k) {
-    across(rows, out, n, k.taps.data(), k.radius, k.symmetry == KernelSymmetry::even);
+[[gnu::target("arch=x86-64-v4")]] void filter_span_wide(const float* in, float* out, int n,
+                                                        const Kernel1D& k) {
+    span<V16>(in, out, n, k.taps.data(), k.radius, k.symmetry == KernelSymmetry::even);
+}
+
+[[gnu::target("arch=x86-64-v4")]] void filter_across_wide(const float* const* rows, float* out,
+                                                          int n, const Kernel1D& k) {
+    across<V16>(rows, out, n, k.taps.data(), k.radius, k.symmetry == KernelSymmetry::even);
+}
+
+[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_span_narrow(const float* in,
+                                                                            float* out, int n,
+                                                                            const Kernel1D& k) {
+    span<simd::V8>(in, out, n, k.taps.data(), k.radius, k.symmetry == KernelSymmetry::even);
+}
+
+[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_across_narrow(
+    const float* const* rows, float* out, int n, const Kernel1D& k) {
+    across<simd::V8>(rows, out, n, k.taps.data(), k.radius, k.symmetry == KernelSymmetry::even);
+}
+
+}  // namespace
+
+bool detail::narrow_vectors_only = false;
+
+void filter_span(const float* in, float* out, int n, const Kernel1D& k) {
+    if (wide_vectors()) return filter_span_wide(in, out, n, k);
+    filter_span_narrow(in, out, n, k);
+}
+
+void filter_across(const float* const* rows, float* out, int n, const Kernel1D& k) {
+    if (wide_vectors()) return filter_across_wide(rows, out, n, k);
+    filter_across_narrow(rows, out, n, k);
 }
 
 [[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_span(const double* in, double* out,
                                                                      int n, const Kernel1D& k) {
-    span(in, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
+    span<simd::D4>(in, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
 }
 
 [[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_across(const double* const* rows,
                                                                        double* out, int n,
                                                                        const Kernel1D& k) {
-    across(rows, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
+    across<simd::D4>(rows, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
 }
 
 }  // namespace gfx::grade
