@@ -108,8 +108,9 @@ std::optional<std::string> try_read_file(const std::filesystem::path& path);
 
 // `prefix` followed by a part that no other call returns: the pid and a
 // process-wide counter (unique among the live processes of one pid
-// namespace) and a clock tag read once per process (apart processes of other
-// namespaces, a container or a sandbox, that share a folder and a pid).
+// namespace), then a clock tag read once per process, which tells apart the
+// processes of other namespaces (a container, a sandbox) that share a folder
+// and a pid. For temporaries and run folders.
 std::string unique_name(std::string_view prefix = {});
 
 // Writes through `write` to a temporary file of its own in the folder of
