@@ -33,6 +33,7 @@ namespace {
 // row goes through the scalar loops, which do the same operations in the
 // same order, so every output gets the same value whatever the vector width.
 typedef float V16 __attribute__((vector_size(64)));
+typedef double D8 __attribute__((vector_size(64)));
 
 template <class V, class T>
 constexpr int width = static_cast<int>(sizeof(V) / sizeof(T));
@@ -304,15 +305,39 @@ void filter_across(const float* const* rows, float* out, int n, const Kernel1D& 
     filter_across_narrow(rows, out, n, k);
 }
 
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_span(const double* in, double* out,
-                                                                     int n, const Kernel1D& k) {
+namespace {
+
+[[gnu::target("arch=x86-64-v4")]] void filter_span_wide(const double* in, double* out, int n,
+                                                        const Kernel1D& k) {
+    span<D8>(in, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
+}
+
+[[gnu::target("arch=x86-64-v4")]] void filter_across_wide(const double* const* rows, double* out,
+                                                          int n, const Kernel1D& k) {
+    across<D8>(rows, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
+}
+
+[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_span_narrow(const double* in,
+                                                                            double* out, int n,
+                                                                            const Kernel1D& k) {
     span<simd::D4>(in, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
 }
 
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_across(const double* const* rows,
-                                                                       double* out, int n,
-                                                                       const Kernel1D& k) {
+[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_across_narrow(
+    const double* const* rows, double* out, int n, const Kernel1D& k) {
     across<simd::D4>(rows, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
+}
+
+}  // namespace
+
+void filter_span(const double* in, double* out, int n, const Kernel1D& k) {
+    if (wide_vectors()) return filter_span_wide(in, out, n, k);
+    filter_span_narrow(in, out, n, k);
+}
+
+void filter_across(const double* const* rows, double* out, int n, const Kernel1D& k) {
+    if (wide_vectors()) return filter_across_wide(rows, out, n, k);
+    filter_across_narrow(rows, out, n, k);
 }
 
 }  // namespace gfx::grade

@@ -42,8 +42,8 @@ void filter_across_multi(const float* const* rows, float* const* outs, int n,
 // differences of nearly equal sums, which float would blur by ~1e-7
 // against a constant of 9e-4).
 void filter_span(const double* in, double* out, int n, const Kernel1D& k);
-// (filter_span and filter_across on floats use 16-float vectors where the CPU
-// has AVX-512, with the same results as the 8-float code.)
+// (All four use 64-byte vectors where the CPU has AVX-512, with the same
+// results as the 32-byte code.)
 void filter_across(const double* const* rows, double* out, int n, const Kernel1D& k);
 
 namespace detail {

@@ -42,6 +42,48 @@ double detail::ssim_rows(int w, int h, const SsimRows& source, const SsimOptions
     return stream.mean();
 }
 
+namespace {
+
+// The five maps x, y, x^2, y^2, xy of one row, in double.
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void moments_row(
+    const float* xs, const float* ys, int w, double* const* in) {
+    double* m0 = in[0];
+    double* m1 = in[1];
+    double* m2 = in[2];
+    double* m3 = in[3];
+    double* m4 = in[4];
+    for (int i = 0; i < w; ++i) {
+        const double a = xs[i], b = ys[i];
+        m0[i] = a;
+        m1[i] = b;
+        m2[i] = a * a;
+        m3[i] = b * b;
+        m4[i] = a * b;
+    }
+}
+
+// Wang et al.'s ratio at each window position of one row, from the filtered
+// maps: the means, and the second moments from which the variances follow.
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void ssim_row(
+    const double* const* v, int n, double c1, double c2, double* out) {
+    const double* ex = v[0];
+    const double* ey = v[1];
+    const double* exx = v[2];
+    const double* eyy = v[3];
+    const double* exy = v[4];
+    for (int i = 0; i < n; ++i) {
+        const double mx = ex[i], my = ey[i];
+        const double vx = exx[i] - mx * mx;
+        const double vy = eyy[i] - my * my;
+        const double vxy = exy[i] - mx * my;
+        const double num = (2.0 * mx * my + c1) * (2.0 * vxy + c2);
+        const double den = (mx * mx + my * my + c1) * (vx + vy + c2);
+        out[i] = num / den;
+    }
+}
+
+}  // namespace
+
 // Only window positions wholly inside the image count, so the horizontal
 // pass runs on the valid span of each row (no padding) and the vertical pass
 // on the valid rows: the SSIM map is (w - 2r) x (h - 2r).
@@ -66,6 +108,7 @@ struct SsimStream::State {
           ring(static_cast<std::size_t>(maps * taps) * static_cast<std::size_t>(ow)),
           sources(static_cast<std::size_t>(maps * w)),
           vertical(static_cast<std::size_t>(maps * ow)),
+          ratio(static_cast<std::size_t>(ow)),
           rows(static_cast<std::size_t>(taps)) {}
     double* ring_row(int map, int source_row) {
         const int slot = source_row % taps;
@@ -75,7 +118,7 @@ struct SsimStream::State {
     Kernel1D k;
     int ow, oh;
     double c1, c2;
-    std::vector<double> ring, sources, vertical;
+    std::vector<double> ring, sources, vertical, ratio;
     std::vector<const double*> rows;
     int pushed = 0;
     double sum = 0;
@@ -97,14 +140,7 @@ void SsimStream::push(const float* xs, const float* ys) {
     const int w = st.w, r = st.r, ow = st.ow;
     double* in[State::maps];
     for (int m = 0; m < State::maps; ++m) in[m] = st.sources.data() + static_cast<std::size_t>(m * w);
-    for (int i = 0; i < w; ++i) {
-        const double a = xs[i], b = ys[i];
-        in[0][i] = a;
-        in[1][i] = b;
-        in[2][i] = a * a;
-        in[3][i] = b * b;
-        in[4][i] = a * b;
-    }
+    moments_row(xs, ys, w, in);
     for (int m = 0; m < State::maps; ++m) filter_span(in[m] + r, st.ring_row(m, s), ow, st.k);
     if (s < 2 * r) return;
 
@@ -115,18 +151,14 @@ void SsimStream::push(const float* xs, const float* ys) {
         v[m] = st.vertical.data() + static_cast<std::size_t>(m * ow);
         filter_across(st.rows.data(), v[m], ow, st.k);
     }
-    const double c1 = st.c1, c2 = st.c2;
-    double row_sum = 0;
-    for (int i = 0; i < ow; ++i) {
-        const double mx = v[0][i], my = v[1][i];
-        const double vx = v[2][i] - mx * mx;
-        const double vy = v[3][i] - my * my;
-        const double vxy = v[4][i] - mx * my;
-        const double num = (2.0 * mx * my + c1) * (2.0 * vxy + c2);
-        const double den = (mx * mx + my * my + c1) * (vx + vy + c2);
-        row_sum += num / den;
-    }
-    st.sum += row_sum;
+    ssim_row(v, ow, st.c1, st.c2, st.ratio.data());
+    // Four partial sums: one would wait on each add's latency.
+    double part[4] = {0, 0, 0, 0};
+    int i = 0;
+    for (; i + 4 <= ow; i += 4)
+        for (int k = 0; k < 4; ++k) part[k] += st.ratio[static_cast<std::size_t>(i + k)];
+    for (; i < ow; ++i) part[0] += st.ratio[static_cast<std::size_t>(i)];
+    st.sum += (part[0] + part[1]) + (part[2] + part[3]);
 }
 
 double SsimStream::mean() const {
