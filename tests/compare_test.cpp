@@ -12,6 +12,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "convolve.h"
 #include "diff_command.h"
@@ -525,16 +526,27 @@ TEST_CASE("compare: a NaN in the reference's last row is found, whatever the opt
         }
 }
 
-TEST_CASE("filters: the 16-float (AVX-512) code gives the 8-float code's values", "[compare][flip]") {
+TEST_CASE("compare: the 16-float (AVX-512) code gives the 8-float code's values", "[compare][flip]") {
     // On a CPU without AVX-512 both runs take the 8-float code.
     const ImageRgbF a = test_image(131, 37);  // a width with a scalar tail for either
     const ImageRgbF b = noisy(a, 40, 11);
-    const ImageF wide = flip_ldr(b, a);
-    const double wide_ssim = compare_images(b, a).ssim;
+    ImageRgbF c = b;  // not 8-bit values: the sRGB decoding computed, not looked up
+    for (RgbF& p : c.pixels()) p = p * 0.997f + 0.001f;
+    ImageRgbF hdr = a;
+    for (RgbF& p : hdr.pixels()) p = p * p * 20.0f;
+    auto run = [&] {
+        CompareOptions o;
+        o.hdr = true;
+        return std::tuple{flip_ldr(b, a), flip_ldr(c, a), compare_images(b, a).ssim,
+                          flip_hdr(c, hdr), compare_images(c, hdr, o).ssim};
+    };
+    const auto wide = run();
     detail::narrow_vectors_only = true;
-    const ImageF narrow = flip_ldr(b, a);
-    const double narrow_ssim = compare_images(b, a).ssim;
+    const auto narrow = run();
     detail::narrow_vectors_only = false;
-    CHECK(wide.pixels() == narrow.pixels());
-    CHECK(wide_ssim == narrow_ssim);
+    CHECK(std::get<0>(wide).pixels() == std::get<0>(narrow).pixels());
+    CHECK(std::get<1>(wide).pixels() == std::get<1>(narrow).pixels());
+    CHECK(std::get<2>(wide) == std::get<2>(narrow));
+    CHECK(std::get<3>(wide).pixels() == std::get<3>(narrow).pixels());
+    CHECK(std::get<4>(wide) == std::get<4>(narrow));
 }

@@ -1,7 +1,8 @@
 // Times compare.h's metrics on a synthetic W x H pair (a smooth gradient with
 // a disc, and the same with noise), best of N runs, one thread:
-//   gfx-diff-bench [--cpu] [--8bit] [--only NAME] [W H [N]]
-// --cpu reports this thread's CPU time instead of wall time.
+//   gfx-diff-bench [--cpu] [--narrow] [--8bit] [--only NAME] [W H [N]]
+// --cpu reports this thread's CPU time instead of wall time; --narrow keeps
+// to the 8-float (AVX2) code on a CPU with AVX-512.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <glm/common.hpp>
 
 #include "compare.h"
+#include "convolve.h"
 #include "flip.h"
 #include "ssim.h"
 
@@ -46,6 +48,11 @@ double best_ms(int runs, const std::function<void()>& f) {
 int main(int argc, char** argv) {
     if (argc > 1 && std::strcmp(argv[1], "--cpu") == 0) {
         use_cpu_time = true;
+        --argc;
+        ++argv;
+    }
+    if (argc > 1 && std::strcmp(argv[1], "--narrow") == 0) {
+        gfx::grade::detail::narrow_vectors_only = true;
         --argc;
         ++argv;
     }
@@ -94,8 +101,9 @@ int main(int argc, char** argv) {
     const auto ya = gfx::grade::luminance(a);
     const auto yb = gfx::grade::luminance(b);
     double sink = 0;
-    std::printf("%dx%d, best of %d, one thread, %s time:\n", w, h, runs,
-                use_cpu_time ? "CPU" : "wall");
+    std::printf("%dx%d, best of %d, one thread, %s time, %s vectors:\n", w, h, runs,
+                use_cpu_time ? "CPU" : "wall",
+                gfx::grade::use_wide_vectors() ? "16-float (AVX-512)" : "8-float");
     if (want("errors"))
         std::printf("  errors+PSNR+worst  %8.2f ms\n", best_ms(runs, [&] {
                         sink += gfx::grade::compare_images(b, a, psnr_only).psnr;

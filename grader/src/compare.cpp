@@ -11,6 +11,7 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "simd.h"
@@ -303,18 +304,23 @@ Comparison compare(const ImageRgbF& student, const ImageRgbF& reference,
     std::optional<SsimStream> ssim_stream;
     if (options.compute_ssim) ssim_stream.emplace(w, h);
 
-    // The FLIP map: returned, or (compare_images) in memory kept per thread,
-    // so that a grader's hundreds of comparisons do not each fault in 4 bytes
-    // a pixel of fresh pages.
+    // The FLIP map: returned, or (compare_images) in memory kept per thread
+    // for images up to 16 megapixels, so that a grader's hundreds of
+    // comparisons do not each fault in 4 bytes a pixel of fresh pages.
+    constexpr std::size_t kept_scratch_pixels = std::size_t{1} << 24;
     thread_local std::vector<float> scratch_map;
+    std::vector<float> oversized_map;
     float* flip_values = nullptr;
     if (options.compute_flip) {
         if (options.keep_flip_map) {
             result.flip_map = ImageF(w, h);
             flip_values = result.flip_map.pixels().data();
-        } else {
+        } else if (n <= kept_scratch_pixels) {
             if (scratch_map.size() < n) scratch_map.resize(n);
             flip_values = scratch_map.data();
+        } else {
+            oversized_map.resize(n);
+            flip_values = oversized_map.data();
         }
     }
     if (options.keep_error_map) result.error_map = ImageF(w, h);
@@ -323,7 +329,9 @@ Comparison compare(const ImageRgbF& student, const ImageRgbF& reference,
     const float tolerance = static_cast<float>(std::min(options.tolerance, 3.0e38));
     ErrorSums sums;
     WorstList worst(static_cast<std::size_t>(std::max(0, options.worst_count)));
-    const int padded = (w + simd::lanes - 1) / simd::lanes * simd::lanes;
+    const int padded = (w + simd::row_multiple - 1) / simd::row_multiple * simd::row_multiple;
+    if (flip_stream && flip_stream->padded_width() != padded)
+        throw std::logic_error("compare: FLIP rows padded otherwise");
     const std::size_t np = static_cast<std::size_t>(padded);
     // Student R G B, reference R G B, error, two grey rows.
     simd::Buffer<float> rows(9 * np, 0.0f);

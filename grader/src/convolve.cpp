@@ -262,13 +262,6 @@ namespace {
 // Skylake-SP, AMD since Zen 4): on Intel each instruction then does twice the
 // work at the same rate. The same operations per output as the 8-float code
 // compiled for x86-64-v3, hence the same values.
-bool wide_vectors() {
-    static const bool wide = [] {
-        __builtin_cpu_init();
-        return __builtin_cpu_supports("x86-64-v4") != 0;
-    }();
-    return wide && !detail::narrow_vectors_only;
-}
 
 [[gnu::target("arch=x86-64-v4")]] void filter_span_wide(const float* in, float* out, int n,
                                                         const Kernel1D& k) {
@@ -295,13 +288,21 @@ bool wide_vectors() {
 
 bool detail::narrow_vectors_only = false;
 
+bool use_wide_vectors() {
+    static const bool wide = [] {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("x86-64-v4") != 0;
+    }();
+    return wide && !detail::narrow_vectors_only;
+}
+
 void filter_span(const float* in, float* out, int n, const Kernel1D& k) {
-    if (wide_vectors()) return filter_span_wide(in, out, n, k);
+    if (use_wide_vectors()) return filter_span_wide(in, out, n, k);
     filter_span_narrow(in, out, n, k);
 }
 
 void filter_across(const float* const* rows, float* out, int n, const Kernel1D& k) {
-    if (wide_vectors()) return filter_across_wide(rows, out, n, k);
+    if (use_wide_vectors()) return filter_across_wide(rows, out, n, k);
     filter_across_narrow(rows, out, n, k);
 }
 
@@ -331,12 +332,12 @@ namespace {
 }  // namespace
 
 void filter_span(const double* in, double* out, int n, const Kernel1D& k) {
-    if (wide_vectors()) return filter_span_wide(in, out, n, k);
+    if (use_wide_vectors()) return filter_span_wide(in, out, n, k);
     filter_span_narrow(in, out, n, k);
 }
 
 void filter_across(const double* const* rows, double* out, int n, const Kernel1D& k) {
-    if (wide_vectors()) return filter_across_wide(rows, out, n, k);
+    if (use_wide_vectors()) return filter_across_wide(rows, out, n, k);
     filter_across_narrow(rows, out, n, k);
 }
 

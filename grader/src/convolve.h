@@ -51,4 +51,7 @@ namespace detail {
 extern bool narrow_vectors_only;
 }  // namespace detail
 
+// Whether the comparison's loops take their 64-byte (AVX-512) versions.
+bool use_wide_vectors();
+
 }  // namespace gfx::grade

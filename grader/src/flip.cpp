@@ -279,35 +279,33 @@ double hyab(const std::array<double, 3>& x, const std::array<double, 3>& y) {
 // past the image width, whose lanes are computed and never used), on
 // structure-of-arrays rows, compiled for AVX2 and baseline (simd.h).
 
-using simd::V8;
-constexpr int lanes = simd::lanes;
-
-int round_up(int n) { return (n + lanes - 1) / lanes * lanes; }
+int round_up(int n) { return (n + simd::row_multiple - 1) / simd::row_multiple * simd::row_multiple; }
 
 using Transfer = detail::FlipTransfer;
 
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void transfer_row(float* c, int n,
+template <class V>
+[[gnu::always_inline]] inline void transfer_row_impl(float* c, int n,
                                                                       const Transfer& t) {
     // Constants into locals first: the stores below could alias `t` as far
     // as the compiler knows, which would reload them in every iteration.
     const bool srgb = t.srgb;
-    const V8 scale = simd::broadcast(t.scale);
-    V8 k[6];
-    for (int i = 0; i < 6; ++i) k[i] = simd::broadcast(t.k[i]);
-    const V8 knee = simd::broadcast(0.04045f), inv_slope = simd::broadcast(1.0f / 12.92f);
-    const V8 offset = simd::broadcast(0.055f), inv_scale = simd::broadcast(1.0f / 1.055f);
-    const V8 gamma = simd::broadcast(2.4f);
-    for (int x = 0; x < n; x += lanes) {
-        V8 v = simd::load(c + x);
+    const V scale = simd::broadcast<V>(t.scale);
+    V k[6];
+    for (int i = 0; i < 6; ++i) k[i] = simd::broadcast<V>(t.k[i]);
+    const V knee = simd::broadcast<V>(0.04045f), inv_slope = simd::broadcast<V>(1.0f / 12.92f);
+    const V offset = simd::broadcast<V>(0.055f), inv_scale = simd::broadcast<V>(1.0f / 1.055f);
+    const V gamma = simd::broadcast<V>(2.4f);
+    for (int x = 0; x < n; x += simd::lanes_of<V>) {
+        V v = simd::load<V>(c + x);
         if (srgb) {
             // NaN and negative values read as 0, values above 1 as 1.
             v = simd::clamp(v, 0.0f, 1.0f);
-            const V8 high = simd::pow((v + offset) * inv_scale, gamma);
+            const V high = simd::pow((v + offset) * inv_scale, gamma);
             v = simd::select(v <= knee, v * inv_slope, high);
         } else {
-            const V8 e = simd::clamp(v * scale, 0.0f, tone_input_cap);
-            const V8 num = (k[0] * e + k[1]) * e + k[2];
-            const V8 den = (k[3] * e + k[4]) * e + k[5];
+            const V e = simd::clamp(v * scale, 0.0f, tone_input_cap);
+            const V num = (k[0] * e + k[1]) * e + k[2];
+            const V den = (k[3] * e + k[4]) * e + k[5];
             v = simd::clamp(num / den, 0.0f, 1.0f);
         }
         simd::store(c + x, v);
@@ -316,37 +314,39 @@ using Transfer = detail::FlipTransfer;
 
 // Whether each of v[0, n) (n a multiple of 8) is q / 255 for an integer q
 // in [0, 255], exactly as from_unorm8 makes it; q[i] gets each q.
-[[gnu::target_clones("arch=x86-64-v3", "default")]] bool quantised_row(const float* v, int n,
+template <class V>
+[[gnu::always_inline]] inline bool quantised_row_impl(const float* v, int n,
                                                                        int* q) {
-    simd::I8 all = simd::I8{} == simd::I8{};  // all lanes true
-    for (int x = 0; x < n; x += lanes) {
-        const V8 c = simd::clamp(simd::load(v + x), 0.0f, 1.0f);  // NaN: 0, and no match
-        const simd::I8 k = simd::to_int(c * simd::broadcast(255.0f) + simd::broadcast(0.5f));
-        all &= simd::to_float(k) / simd::broadcast(255.0f) == simd::load(v + x);
+    simd::IntOf<V> all = simd::IntOf<V>{} == simd::IntOf<V>{};  // all lanes true
+    for (int x = 0; x < n; x += simd::lanes_of<V>) {
+        const V c = simd::clamp(simd::load<V>(v + x), 0.0f, 1.0f);  // NaN: 0, and no match
+        const simd::IntOf<V> k = simd::to_int(c * simd::broadcast<V>(255.0f) + simd::broadcast<V>(0.5f));
+        all &= simd::to_float(k) / simd::broadcast<V>(255.0f) == simd::load<V>(v + x);
         std::memcpy(q + x, &k, sizeof k);
     }
     bool ok = true;
-    for (int i = 0; i < lanes; ++i) ok &= all[i] != 0;
+    for (int i = 0; i < simd::lanes_of<V>; ++i) ok &= all[i] != 0;
     return ok;
 }
 
 // Linear RGB to YCxCz, and the achromatic value (Y + 16) / 116 = Y / Yn
 // that the feature detectors see.
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void ycxcz_row(const float* r, const float* g,
+template <class V>
+[[gnu::always_inline]] inline void ycxcz_row_impl(const float* r, const float* g,
                                                                    const float* b, int n,
                                                                    const ColourMatrices& cm,
                                                                    float* y_out, float* cx_out,
                                                                    float* cz_out, float* a_out) {
-    V8 m[3][3];
+    V m[3][3];
     for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) m[i][j] = simd::broadcast(cm.to_n[i][j]);
-    for (int x = 0; x < n; x += lanes) {
-        const V8 rv = simd::load(r + x), gv = simd::load(g + x), bv = simd::load(b + x);
-        V8 c[3];
+        for (int j = 0; j < 3; ++j) m[i][j] = simd::broadcast<V>(cm.to_n[i][j]);
+    for (int x = 0; x < n; x += simd::lanes_of<V>) {
+        const V rv = simd::load<V>(r + x), gv = simd::load<V>(g + x), bv = simd::load<V>(b + x);
+        V c[3];
         for (int i = 0; i < 3; ++i) c[i] = m[i][0] * rv + m[i][1] * gv + m[i][2] * bv;
-        simd::store(y_out + x, simd::broadcast(116.0f) * c[1] - simd::broadcast(16.0f));
-        simd::store(cx_out + x, simd::broadcast(500.0f) * (c[0] - c[1]));
-        simd::store(cz_out + x, simd::broadcast(200.0f) * (c[1] - c[2]));
+        simd::store(y_out + x, simd::broadcast<V>(116.0f) * c[1] - simd::broadcast<V>(16.0f));
+        simd::store(cx_out + x, simd::broadcast<V>(500.0f) * (c[0] - c[1]));
+        simd::store(cz_out + x, simd::broadcast<V>(200.0f) * (c[1] - c[2]));
         simd::store(a_out + x, c[1]);
     }
 }
@@ -358,18 +358,19 @@ using Transfer = detail::FlipTransfer;
 constexpr float lab_delta = 6.0f / 29.0f;
 constexpr float lab_delta3 = lab_delta * lab_delta * lab_delta;
 
-[[gnu::always_inline]] inline V8 lab_f(V8 t) {
-    const V8 c = simd::max(t, simd::broadcast(lab_delta3));
-    const simd::I8 guess =
-        simd::to_int(simd::to_float(simd::bits(c)) * simd::broadcast(1.0f / 3.0f)) + 709921077;
-    V8 y = simd::from_bits(guess);
+template <class V>
+[[gnu::always_inline]] inline V lab_f(V t) {
+    const V c = simd::max(t, simd::broadcast<V>(lab_delta3));
+    const simd::IntOf<V> guess =
+        simd::to_int(simd::to_float(simd::bits(c)) * simd::broadcast<V>(1.0f / 3.0f)) + 709921077;
+    V y = simd::from_bits(guess);
     for (int i = 0; i < 2; ++i) {
-        const V8 y3 = y * y * y;
-        y = y * (y3 + simd::broadcast(2.0f) * c) / (simd::broadcast(2.0f) * y3 + c);
+        const V y3 = y * y * y;
+        y = y * (y3 + simd::broadcast<V>(2.0f) * c) / (simd::broadcast<V>(2.0f) * y3 + c);
     }
-    const V8 linear =
-        t * simd::broadcast(1.0f / (3.0f * lab_delta * lab_delta)) + simd::broadcast(4.0f / 29.0f);
-    return simd::select(t > simd::broadcast(lab_delta3), y, linear);
+    const V linear =
+        t * simd::broadcast<V>(1.0f / (3.0f * lab_delta * lab_delta)) + simd::broadcast<V>(4.0f / 29.0f);
+    return simd::select(t > simd::broadcast<V>(lab_delta3), y, linear);
 }
 
 // Rows of the vertical pass: filtered Y, Cx, Cz (two terms), edge x and y,
@@ -379,40 +380,41 @@ enum Vertical { v_y, v_cx, v_cz1, v_cz2, v_ex, v_ey, v_px, v_py, n_vertical };
 // filtered colours, and the norms of the edge and point responses.
 enum Output { o_l, o_a, o_b, o_edge, o_point, n_outputs };
 
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void lab_features_row(const float* const* v,
+template <class V>
+[[gnu::always_inline]] inline void lab_features_row_impl(const float* const* v,
                                                                           int n,
                                                                           const ColourMatrices& cm,
                                                                           float* const* out) {
-    V8 to[3][3], from[3][3];
+    V to[3][3], from[3][3];
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
-            to[i][j] = simd::broadcast(cm.to_n[i][j]);
-            from[i][j] = simd::broadcast(cm.from_n[i][j]);
+            to[i][j] = simd::broadcast<V>(cm.to_n[i][j]);
+            from[i][j] = simd::broadcast<V>(cm.from_n[i][j]);
         }
     const float* in[n_vertical];
     for (int i = 0; i < n_vertical; ++i) in[i] = v[i];
     float* dst[n_outputs];
     for (int i = 0; i < n_outputs; ++i) dst[i] = out[i];
-    for (int x = 0; x < n; x += lanes) {
+    for (int x = 0; x < n; x += simd::lanes_of<V>) {
         // Filtered YCxCz back to linear RGB, clamped to the RGB cube.
-        const V8 yn =
-            (simd::load(in[v_y] + x) + simd::broadcast(16.0f)) * simd::broadcast(1.0f / 116.0f);
-        const V8 xn = yn + simd::load(in[v_cx] + x) * simd::broadcast(1.0f / 500.0f);
-        const V8 zn = yn - (simd::load(in[v_cz1] + x) + simd::load(in[v_cz2] + x)) *
-                               simd::broadcast(1.0f / 200.0f);
-        V8 rgb[3];
+        const V yn =
+            (simd::load<V>(in[v_y] + x) + simd::broadcast<V>(16.0f)) * simd::broadcast<V>(1.0f / 116.0f);
+        const V xn = yn + simd::load<V>(in[v_cx] + x) * simd::broadcast<V>(1.0f / 500.0f);
+        const V zn = yn - (simd::load<V>(in[v_cz1] + x) + simd::load<V>(in[v_cz2] + x)) *
+                               simd::broadcast<V>(1.0f / 200.0f);
+        V rgb[3];
         for (int i = 0; i < 3; ++i)
             rgb[i] = simd::clamp(from[i][0] * xn + from[i][1] * yn + from[i][2] * zn, 0.0f, 1.0f);
-        V8 f[3];
+        V f[3];
         for (int i = 0; i < 3; ++i)
             f[i] = lab_f(to[i][0] * rgb[0] + to[i][1] * rgb[1] + to[i][2] * rgb[2]);
-        const V8 l = simd::broadcast(116.0f) * f[1] - simd::broadcast(16.0f);
-        const V8 hunt = simd::broadcast(0.01f) * l;  // chroma scales with lightness
+        const V l = simd::broadcast<V>(116.0f) * f[1] - simd::broadcast<V>(16.0f);
+        const V hunt = simd::broadcast<V>(0.01f) * l;  // chroma scales with lightness
         simd::store(dst[o_l] + x, l);
-        simd::store(dst[o_a] + x, hunt * (simd::broadcast(500.0f) * (f[0] - f[1])));
-        simd::store(dst[o_b] + x, hunt * (simd::broadcast(200.0f) * (f[1] - f[2])));
-        const V8 ex = simd::load(in[v_ex] + x), ey = simd::load(in[v_ey] + x);
-        const V8 px = simd::load(in[v_px] + x), py = simd::load(in[v_py] + x);
+        simd::store(dst[o_a] + x, hunt * (simd::broadcast<V>(500.0f) * (f[0] - f[1])));
+        simd::store(dst[o_b] + x, hunt * (simd::broadcast<V>(200.0f) * (f[1] - f[2])));
+        const V ex = simd::load<V>(in[v_ex] + x), ey = simd::load<V>(in[v_ey] + x);
+        const V px = simd::load<V>(in[v_px] + x), py = simd::load<V>(in[v_py] + x);
         simd::store(dst[o_edge] + x, simd::sqrt(ex * ex + ey * ey));
         simd::store(dst[o_point] + x, simd::sqrt(px * px + py * py));
     }
@@ -426,7 +428,8 @@ struct Remap {
 };
 
 // FLIP of one row from both images' per-pixel quantities.
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void flip_row(const float* const* ref_rows,
+template <class V>
+[[gnu::always_inline]] inline void flip_row_impl(const float* const* ref_rows,
                                                                   const float* const* test_rows,
                                                                   int n, const Remap& remap,
                                                                   float* out) {
@@ -439,30 +442,60 @@ struct Remap {
     const struct {
         float pc_cmax, low_slope, high_slope;
     } m = {remap.pc_cmax, remap.low_slope, remap.high_slope};
-    for (int x = 0; x < n; x += lanes) {
-        auto at = [x](const float* const* rows, int i) { return simd::load(rows[i] + x); };
-        const V8 da = at(ref, o_a) - at(test, o_a);
-        const V8 db = at(ref, o_b) - at(test, o_b);
-        const V8 dl = at(ref, o_l) - at(test, o_l);
-        const V8 distance = simd::max(dl, -dl) + simd::sqrt(da * da + db * db);  // HyAB
-        const V8 powered = simd::pow(distance, simd::broadcast(static_cast<float>(q_c)));
+    for (int x = 0; x < n; x += simd::lanes_of<V>) {
+        auto at = [x](const float* const* rows, int i) { return simd::load<V>(rows[i] + x); };
+        const V da = at(ref, o_a) - at(test, o_a);
+        const V db = at(ref, o_b) - at(test, o_b);
+        const V dl = at(ref, o_l) - at(test, o_l);
+        const V distance = simd::max(dl, -dl) + simd::sqrt(da * da + db * db);  // HyAB
+        const V powered = simd::pow(distance, simd::broadcast<V>(static_cast<float>(q_c)));
         // Past c_max (colours further apart than green and blue) the map would
         // leave [0, 1], FLIP's range, so it is clamped.
-        const V8 e_c = simd::min(
-            simd::broadcast(1.0f),
+        const V e_c = simd::min(
+            simd::broadcast<V>(1.0f),
             simd::select(
-                powered < simd::broadcast(m.pc_cmax), simd::broadcast(m.low_slope) * powered,
-                simd::broadcast(static_cast<float>(p_t)) +
-                    (powered - simd::broadcast(m.pc_cmax)) * simd::broadcast(m.high_slope)));
-        const V8 de = at(ref, o_edge) - at(test, o_edge);
-        const V8 dp = at(ref, o_point) - at(test, o_point);
-        const V8 feature = simd::max(simd::max(de, -de), simd::max(dp, -dp));
-        const V8 e_f =
-            simd::min(simd::broadcast(1.0f),
-                      simd::sqrt(feature * simd::broadcast(0.70710678f)));  // ^q_f, q_f = 1/2
-        simd::store(out + x, simd::pow(e_c, simd::broadcast(1.0f) - e_f));
+                powered < simd::broadcast<V>(m.pc_cmax), simd::broadcast<V>(m.low_slope) * powered,
+                simd::broadcast<V>(static_cast<float>(p_t)) +
+                    (powered - simd::broadcast<V>(m.pc_cmax)) * simd::broadcast<V>(m.high_slope)));
+        const V de = at(ref, o_edge) - at(test, o_edge);
+        const V dp = at(ref, o_point) - at(test, o_point);
+        const V feature = simd::max(simd::max(de, -de), simd::max(dp, -dp));
+        const V e_f =
+            simd::min(simd::broadcast<V>(1.0f),
+                      simd::sqrt(feature * simd::broadcast<V>(0.70710678f)));  // ^q_f, q_f = 1/2
+        simd::store(out + x, simd::pow(e_c, simd::broadcast<V>(1.0f) - e_f));
     }
 }
+
+// Each row kernel twice: at 16 floats for CPUs with AVX-512 (the same
+// operations per lane as the 8-float x86-64-v3 code, hence the same
+// values), at 8 for the rest (x86-64-v3 and baseline clones). Rows are
+// padded to simd::row_multiple, so either width covers them whole.
+#define GFX_FLIP_ROW_KERNEL(NAME, RET, PARAMS, ARGS)                                            \
+    [[gnu::target("arch=x86-64-v4")]] RET NAME##_wide PARAMS { return NAME##_impl<simd::V16> ARGS; } \
+    [[gnu::target_clones("arch=x86-64-v3", "default")]] RET NAME##_narrow PARAMS {                \
+        return NAME##_impl<simd::V8> ARGS;                                                        \
+    }                                                                                             \
+    RET NAME PARAMS {                                                                             \
+        if (use_wide_vectors()) return NAME##_wide ARGS;                                          \
+        return NAME##_narrow ARGS;                                                                \
+    }
+
+GFX_FLIP_ROW_KERNEL(transfer_row, void, (float* c, int n, const Transfer& t), (c, n, t))
+GFX_FLIP_ROW_KERNEL(quantised_row, bool, (const float* v, int n, int* q), (v, n, q))
+GFX_FLIP_ROW_KERNEL(ycxcz_row, void,
+                    (const float* r, const float* g, const float* b, int n,
+                     const ColourMatrices& cm, float* y_out, float* cx_out, float* cz_out,
+                     float* a_out),
+                    (r, g, b, n, cm, y_out, cx_out, cz_out, a_out))
+GFX_FLIP_ROW_KERNEL(lab_features_row, void,
+                    (const float* const* v, int n, const ColourMatrices& cm, float* const* out),
+                    (v, n, cm, out))
+GFX_FLIP_ROW_KERNEL(flip_row, void,
+                    (const float* const* ref_rows, const float* const* test_rows, int n,
+                     const Remap& remap, float* out),
+                    (ref_rows, test_rows, n, remap, out))
+#undef GFX_FLIP_ROW_KERNEL
 
 // Runs one image through both FLIP pipelines, streaming rows: each row is
 // converted, filtered horizontally into a ring of the last 2R + 1 rows, and
@@ -476,7 +509,9 @@ class FlipPipeline {
           h_(height),
           depth_(2 * k.max_radius + 1),
           stride_(static_cast<std::size_t>(round_up(width))) {
-        padded_stride_ = round_up(stride_ + static_cast<std::size_t>(2 * k_.max_radius));
+        // Room for the lead (below) and both borders.
+        padded_stride_ = static_cast<std::size_t>(
+            round_up(static_cast<int>(stride_) + 2 * k_.max_radius + simd::row_multiple));
         padded_.resize(4 * padded_stride_);
         linear_.resize(3 * stride_);
         // Ring rows 64 bytes longer than the padded width: the vertical pass

@@ -118,7 +118,7 @@ class FlipStream {
     FlipStream(const FlipStream&) = delete;
     FlipStream& operator=(const FlipStream&) = delete;
 
-    // Row length of the rows pushed and popped: the width rounded up to 8.
+    // Row length of the rows pushed and popped: the width rounded up to 16.
     int padded_width() const;
     // The next source row of each image, as three planar rows (R, G, B) of
     // padded_width() sRGB-encoded values, the lanes past the width 0.
