@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -345,9 +346,16 @@ ImageRgbF load_float_image(const fs::path& path) {
     if (ext == ".png") {
         ImageRgba8 png = load_png(path);
         ImageRgbF out(png.width(), png.height());
+        // from_unorm8 of all 256 values, looked up: three divisions a pixel
+        // were most of the conversion's time.
+        static const std::array<float, 256> value = [] {
+            std::array<float, 256> t{};
+            for (int q = 0; q < 256; ++q) t[static_cast<std::size_t>(q)] = from_unorm8(static_cast<std::uint8_t>(q));
+            return t;
+        }();
         for (std::size_t i = 0; i < png.pixels().size(); ++i) {
             const Rgba8& p = png.pixels()[i];
-            out.pixels()[i] = {from_unorm8(p.r), from_unorm8(p.g), from_unorm8(p.b)};
+            out.pixels()[i] = {value[p.r], value[p.g], value[p.b]};
         }
         return out;
     }
