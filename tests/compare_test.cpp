@@ -550,3 +550,27 @@ TEST_CASE("compare: the 16-float (AVX-512) code gives the 8-float code's values"
     CHECK(std::get<3>(wide).pixels() == std::get<3>(narrow).pixels());
     CHECK(std::get<4>(wide) == std::get<4>(narrow));
 }
+
+TEST_CASE("tone_map_srgb_row: srgb_encode(tone_map(scale v)) for every value", "[compare][flip]") {
+    std::vector<float> v;
+    for (float x = 1e-6f; x < 1e6f; x *= 1.01f) v.push_back(x);
+    for (float x : {0.0f, -0.0f, -1.0f, 1e30f, 3e38f, std::numeric_limits<float>::infinity(),
+                    -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN()})
+        v.push_back(x);
+    while (v.size() % 16 != 0) v.push_back(0.5f);
+    for (ToneMapper t : {ToneMapper::aces, ToneMapper::hable, ToneMapper::reinhard})
+        for (float scale : {0.25f, 1.0f, 3.0f}) {
+            std::vector<float> row = v;
+            tone_map_srgb_row(row.data(), static_cast<int>(row.size()), scale, t);
+            double worst = 0;
+            for (std::size_t i = 0; i < v.size(); ++i) {
+                const float x = std::isnan(v[i]) ? 0.0f : scale * v[i];
+                const float expected = gfx::srgb_encode(tone_map(x, t));
+                worst = std::max(worst, std::abs(double(row[i]) - expected));
+            }
+            INFO(tone_mapper_name(t) << " at " << scale);
+            CHECK(worst < 1e-6);
+        }
+    std::vector<float> odd(15, 1.0f);
+    CHECK_THROWS_AS(tone_map_srgb_row(odd.data(), 15, 1.0f, ToneMapper::aces), std::invalid_argument);
+}

@@ -193,6 +193,18 @@ void deinterleave(const RgbF* in, int w, float* const* out) {
     return any;
 }
 
+// The Rec. 709 weights on three planes.
+[[gnu::target_clones("arch=x86-64-v3", "default")]] void weighted_sum_row(const float* const* planes,
+                                                                          int n, float* y) {
+    using simd::V8;
+    for (int x = 0; x < n; x += simd::lanes) {
+        const V8 r = simd::load(planes[0] + x), g = simd::load(planes[1] + x),
+                 b = simd::load(planes[2] + x);
+        simd::store(y + x, simd::broadcast(0.2126f) * r + simd::broadcast(0.7152f) * g +
+                               simd::broadcast(0.0722f) * b);
+    }
+}
+
 // SSIM's grey row from planar LDR values: each clamped to [0, 1], then the
 // Rec. 709 weights.
 [[gnu::target_clones("arch=x86-64-v3", "default")]] void ldr_luminance_row(
@@ -207,13 +219,17 @@ void deinterleave(const RgbF* in, int w, float* const* out) {
     }
 }
 
-// SSIM's grey row of an HDR image: tone-mapped at `scale`, sRGB-encoded.
-void hdr_luminance_row(const RgbF* in, int w, float scale, float* y) {
-    for (int i = 0; i < w; ++i) {
-        float c[3] = {in[i].r, in[i].g, in[i].b};
-        for (float& v : c) v = gfx::srgb_encode(tone_map(scale * v, ToneMapper::aces));
-        y[i] = 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2];
+// SSIM's grey row of an HDR image from planar values: each channel
+// tone-mapped at `scale` and sRGB-encoded (in `work`, 3 n floats), then the
+// Rec. 709 weights.
+void hdr_luminance_row(const float* const* planes, int n, float scale, float* work, float* y) {
+    float* c[3];
+    for (int i = 0; i < 3; ++i) {
+        c[i] = work + static_cast<std::size_t>(i) * static_cast<std::size_t>(n);
+        std::copy(planes[i], planes[i] + n, c[i]);
+        tone_map_srgb_row(c[i], n, scale, ToneMapper::aces);
     }
+    weighted_sum_row(c, n, y);
 }
 
 std::size_t count_nonfinite(const ImageRgbF& image) {
@@ -334,12 +350,13 @@ Comparison compare(const ImageRgbF& student, const ImageRgbF& reference,
         throw std::logic_error("compare: FLIP rows padded otherwise");
     const std::size_t np = static_cast<std::size_t>(padded);
     // Student R G B, reference R G B, error, two grey rows.
-    simd::Buffer<float> rows(9 * np, 0.0f);
+    simd::Buffer<float> rows(12 * np, 0.0f);
     float* st[3] = {rows.data(), rows.data() + np, rows.data() + 2 * np};
     float* rf[3] = {rows.data() + 3 * np, rows.data() + 4 * np, rows.data() + 5 * np};
     float* err = rows.data() + 6 * np;
     float* grey_s = rows.data() + 7 * np;
     float* grey_r = rows.data() + 8 * np;
+    float* tone_work = rows.data() + 9 * np;  // 3 planes
 
     // Non-finite student pixels read as black everywhere; their indices, in
     // order, for the error map, the FLIP map and the worst list.
@@ -383,10 +400,8 @@ Comparison compare(const ImageRgbF& student, const ImageRgbF& reference,
 
         if (ssim_stream) {
             if (options.hdr) {
-                hdr_luminance_row(&student.at(0, y), w, hdr_scale, grey_s);
-                for (std::size_t k = bad_before; k < nonfinite.size(); ++k)
-                    grey_s[nonfinite[k] - base] = gfx::srgb_encode(tone_map(0.0f, ToneMapper::aces));
-                hdr_luminance_row(&reference.at(0, y), w, hdr_scale, grey_r);
+                hdr_luminance_row(st, padded, hdr_scale, tone_work, grey_s);  // NaN, Inf: black
+                hdr_luminance_row(rf, padded, hdr_scale, tone_work, grey_r);
             } else {
                 ldr_luminance_row(st, padded, grey_s);
                 ldr_luminance_row(rf, padded, grey_r);

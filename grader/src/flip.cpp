@@ -312,6 +312,20 @@ template <class V>
     }
 }
 
+// sRGB encoding of values in [0, 1] (gfx::srgb_encode, with simd::pow).
+template <class V>
+[[gnu::always_inline]] inline void srgb_encode_row_impl(float* c, int n) {
+    for (int x = 0; x < n; x += simd::lanes_of<V>) {
+        const V v = simd::clamp(simd::load<V>(c + x), 0.0f, 1.0f);
+        const V high = simd::broadcast<V>(1.055f) *
+                           simd::pow(v, simd::broadcast<V>(1.0f / 2.4f)) -
+                       simd::broadcast<V>(0.055f);
+        V e = simd::select(v <= simd::broadcast<V>(0.0031308f), simd::broadcast<V>(12.92f) * v, high);
+        e = simd::select(v >= simd::broadcast<V>(1.0f), simd::broadcast<V>(1.0f), e);
+        simd::store(c + x, e);
+    }
+}
+
 // Whether each of v[0, n) (n a multiple of 8) is q / 255 for an integer q
 // in [0, 255], exactly as from_unorm8 makes it; q[i] gets each q.
 template <class V>
@@ -482,6 +496,7 @@ template <class V>
     }
 
 GFX_FLIP_ROW_KERNEL(transfer_row, void, (float* c, int n, const Transfer& t), (c, n, t))
+GFX_FLIP_ROW_KERNEL(srgb_encode_row, void, (float* c, int n), (c, n))
 GFX_FLIP_ROW_KERNEL(quantised_row, bool, (const float* v, int n, int* q), (v, n, q))
 GFX_FLIP_ROW_KERNEL(ycxcz_row, void,
                     (const float* r, const float* g, const float* b, int n,
@@ -751,6 +766,18 @@ void check_sizes(const ImageRgbF& test, const ImageRgbF& reference) {
 }  // namespace
 
 float tone_map(float x, ToneMapper tone_mapper) { return ToneCurve(tone_mapper)(x); }
+
+void tone_map_srgb_row(float* values, int n, float scale, ToneMapper tone_mapper) {
+    if (n % simd::row_multiple != 0)
+        throw std::invalid_argument("tone_map_srgb_row: n must be a multiple of 16");
+    Transfer t;
+    t.srgb = false;
+    t.scale = scale;
+    const auto k = tone_coefficients(tone_mapper);
+    for (int j = 0; j < 6; ++j) t.k[j] = static_cast<float>(k[static_cast<std::size_t>(j)]);
+    transfer_row(values, n, t);
+    srgb_encode_row(values, n);
+}
 
 ImageF flip_ldr(const ImageRgbF& test, const ImageRgbF& reference, double ppd) {
     check_sizes(test, reference);

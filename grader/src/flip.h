@@ -93,6 +93,11 @@ ExposureRange flip_exposure_range(const ImageRgbF& reference, ToneMapper tone_ma
 // T(x) clamped to [0, 1] for an exposure-compensated, non-negative value.
 float tone_map(float x, ToneMapper tone_mapper);
 
+// In place, each of n values (n a multiple of 16) scaled by `scale`,
+// tone-mapped by T and sRGB-encoded: srgb_encode(tone_map(scale * v)), to
+// ~1e-7 (vector pow).
+void tone_map_srgb_row(float* values, int n, float scale, ToneMapper tone_mapper);
+
 namespace detail {
 // How the rows fed to a FlipStream become linear RGB in [0, 1]: sRGB
 // decoding (LDR-FLIP), or exposure scaling and a tone curve
