@@ -256,36 +256,6 @@ template <bool... Even>
     multi_any(rows, outs, n, ks, count);
 }
 
-namespace {
-
-// 16-float vectors where the CPU has AVX-512 (x86-64-v4: Intel since
-// Skylake-SP, AMD since Zen 4): on Intel each instruction then does twice the
-// work at the same rate. The same operations per output as the 8-float code
-// compiled for x86-64-v3, hence the same values.
-
-[[gnu::target("arch=x86-64-v4")]] void filter_span_wide(const float* in, float* out, int n,
-                                                        const Kernel1D& k) {
-    span<V16>(in, out, n, k.taps.data(), k.radius, k.symmetry == KernelSymmetry::even);
-}
-
-[[gnu::target("arch=x86-64-v4")]] void filter_across_wide(const float* const* rows, float* out,
-                                                          int n, const Kernel1D& k) {
-    across<V16>(rows, out, n, k.taps.data(), k.radius, k.symmetry == KernelSymmetry::even);
-}
-
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_span_narrow(const float* in,
-                                                                            float* out, int n,
-                                                                            const Kernel1D& k) {
-    span<simd::V8>(in, out, n, k.taps.data(), k.radius, k.symmetry == KernelSymmetry::even);
-}
-
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_across_narrow(
-    const float* const* rows, float* out, int n, const Kernel1D& k) {
-    across<simd::V8>(rows, out, n, k.taps.data(), k.radius, k.symmetry == KernelSymmetry::even);
-}
-
-}  // namespace
-
 bool detail::narrow_vectors_only = false;
 
 bool use_wide_vectors() {
@@ -296,49 +266,32 @@ bool use_wide_vectors() {
     return wide && !detail::narrow_vectors_only;
 }
 
-void filter_span(const float* in, float* out, int n, const Kernel1D& k) {
-    if (use_wide_vectors()) return filter_span_wide(in, out, n, k);
-    filter_span_narrow(in, out, n, k);
-}
+// Each filter three ways: with 64-byte vectors where the CPU has AVX-512
+// (x86-64-v4: Intel since Skylake-SP, AMD since Zen 4; on Intel each
+// instruction then does twice the work at the same rate), with 32-byte ones
+// for x86-64-v3 and the baseline (clones), and the function that picks one.
+// The 64-byte and x86-64-v3 code do the same operations per output, hence
+// give the same values. PASS is span (rows along x) or across (down columns).
+#define GFX_FILTER_WAYS(NAME, PASS, T, SOURCE, WIDE, NARROW, TAPS)                               \
+    namespace {                                                                                   \
+    [[gnu::target("arch=x86-64-v4")]] void NAME##_wide(SOURCE src, T* out, int n,               \
+                                                        const Kernel1D& k) {                     \
+        PASS<WIDE>(src, out, n, k.TAPS.data(), k.radius, k.symmetry == KernelSymmetry::even);    \
+    }                                                                                             \
+    [[gnu::target_clones("arch=x86-64-v3", "default")]] void NAME##_narrow(                     \
+        SOURCE src, T* out, int n, const Kernel1D& k) {                                           \
+        PASS<NARROW>(src, out, n, k.TAPS.data(), k.radius, k.symmetry == KernelSymmetry::even);  \
+    }                                                                                             \
+    }                                                                                             \
+    void NAME(SOURCE src, T* out, int n, const Kernel1D& k) {                                     \
+        if (use_wide_vectors()) return NAME##_wide(src, out, n, k);                               \
+        NAME##_narrow(src, out, n, k);                                                            \
+    }
 
-void filter_across(const float* const* rows, float* out, int n, const Kernel1D& k) {
-    if (use_wide_vectors()) return filter_across_wide(rows, out, n, k);
-    filter_across_narrow(rows, out, n, k);
-}
-
-namespace {
-
-[[gnu::target("arch=x86-64-v4")]] void filter_span_wide(const double* in, double* out, int n,
-                                                        const Kernel1D& k) {
-    span<D8>(in, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
-}
-
-[[gnu::target("arch=x86-64-v4")]] void filter_across_wide(const double* const* rows, double* out,
-                                                          int n, const Kernel1D& k) {
-    across<D8>(rows, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
-}
-
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_span_narrow(const double* in,
-                                                                            double* out, int n,
-                                                                            const Kernel1D& k) {
-    span<simd::D4>(in, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
-}
-
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_across_narrow(
-    const double* const* rows, double* out, int n, const Kernel1D& k) {
-    across<simd::D4>(rows, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
-}
-
-}  // namespace
-
-void filter_span(const double* in, double* out, int n, const Kernel1D& k) {
-    if (use_wide_vectors()) return filter_span_wide(in, out, n, k);
-    filter_span_narrow(in, out, n, k);
-}
-
-void filter_across(const double* const* rows, double* out, int n, const Kernel1D& k) {
-    if (use_wide_vectors()) return filter_across_wide(rows, out, n, k);
-    filter_across_narrow(rows, out, n, k);
-}
+GFX_FILTER_WAYS(filter_span, span, float, const float*, V16, simd::V8, taps)
+GFX_FILTER_WAYS(filter_across, across, float, const float* const*, V16, simd::V8, taps)
+GFX_FILTER_WAYS(filter_span, span, double, const double*, D8, simd::D4, taps64)
+GFX_FILTER_WAYS(filter_across, across, double, const double* const*, D8, simd::D4, taps64)
+#undef GFX_FILTER_WAYS
 
 }  // namespace gfx::grade
