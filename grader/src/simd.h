@@ -54,31 +54,16 @@ typedef std::int32_t I16 __attribute__((vector_size(64)));
 // Rows that either width reads are padded to a multiple of this.
 inline constexpr int row_multiple = 16;
 
-// The integer vector of a float vector's shape, and back.
+// The integer vector of a float vector's shape, and back (32-bit lanes).
 template <class V>
-struct Shape;
-template <>
-struct Shape<V8> {
-    using Int = I8;
-};
-template <>
-struct Shape<V16> {
-    using Int = I16;
-};
-template <class I>
-struct FloatShape;
-template <>
-struct FloatShape<I8> {
-    using Float = V8;
-};
-template <>
-struct FloatShape<I16> {
-    using Float = V16;
+struct Shape {
+    typedef std::int32_t Int __attribute__((vector_size(sizeof(V))));
+    typedef float Float __attribute__((vector_size(sizeof(V))));
 };
 template <class V>
 using IntOf = typename Shape<V>::Int;
 template <class I>
-using FloatOf = typename FloatShape<I>::Float;
+using FloatOf = typename Shape<I>::Float;
 template <class V>
 inline constexpr int lanes_of = static_cast<int>(sizeof(V) / sizeof(float));
 
