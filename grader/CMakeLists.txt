@@ -9,6 +9,10 @@ target_link_libraries(gfx_grader_lib PUBLIC gfx::framework nlohmann_json::nlohma
                                      PRIVATE PkgConfig::STB PkgConfig::CRYPTO)
 target_compile_definitions(gfx_grader_lib PUBLIC GFX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gfx_target_warnings(gfx_grader_lib)
+# The comparison's 32- and 64-byte vectors never cross a call that is not
+# inlined (grader/src/simd.h), so GCC's note on their calling convention
+# (changed in GCC 4.6) does not apply.
+target_compile_options(gfx_grader_lib PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp")
     add_executable(gfx-grade src/main.cpp)
