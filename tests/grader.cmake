@@ -1,23 +1,48 @@
-# gfx-grade end to end (tests/grader_test.sh). The checks share one work
-# folder (its prebuilt framework and reference cache), so they run one at a time.
+# gfx-grade end to end (tests/grader_test.sh). The checks that share a work
+# folder (its prebuilt framework, solutions' build and reference cache) run one
+# at a time; the three folders below, and the robustness tests' own, let the
+# groups run beside each other.
 if(TARGET gfx-grade)
+    set(_grade_test "${CMAKE_CURRENT_SOURCE_DIR}/grader_test.sh")
+    # On the fixture lab.
     set(_grade_work "${CMAKE_BINARY_DIR}/grade-tests-work")
     foreach(check IN ITEMS fixture_solutions fixture_rlimits fixture_stubs fixture_one_wrong fixture_compile_error
                            fixture_missing_file fixture_golden fixture_batch bad_input)
         add_test(NAME grader.${check}
-                 COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/grader_test.sh" ${check}
-                         $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}" "${_grade_work}")
+                 COMMAND bash "${_grade_test}" ${check} $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}" "${_grade_work}")
         set_tests_properties(grader.${check} PROPERTIES TIMEOUT 600 RESOURCE_LOCK grade-work)
     endforeach()
     # On the real labs; a student release has no solutions to grade.
+    set(_labs_work "${CMAKE_BINARY_DIR}/grade-labs-work")
     set(_real_checks labs_not_attempted)
     if(EXISTS "${GFX_SOLUTIONS_ROOT}")
-        list(APPEND _real_checks solutions_full bless_check release)
+        list(APPEND _real_checks solutions_full bless_check)
     endif()
     foreach(check IN LISTS _real_checks)
         add_test(NAME grader.${check}
-                 COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/grader_test.sh" ${check}
-                         $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}" "${_grade_work}")
-        set_tests_properties(grader.${check} PROPERTIES TIMEOUT 1200 RESOURCE_LOCK grade-work)
+                 COMMAND bash "${_grade_test}" ${check} $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}" "${_labs_work}")
+        set_tests_properties(grader.${check} PROPERTIES TIMEOUT 1200 RESOURCE_LOCK grade-labs-work)
+    endforeach()
+    # The release grades itself in a work folder of its own, in its temporary folder.
+    if(EXISTS "${GFX_SOLUTIONS_ROOT}")
+        add_test(NAME grader.release
+                 COMMAND bash "${_grade_test}" release $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}"
+                         "${CMAKE_BINARY_DIR}/grade-release-work")
+        set_tests_properties(grader.release PROPERTIES TIMEOUT 1200)
+    endif()
+    # COST, about the seconds each takes on two cores: a fresh build folder has
+    # no timings yet, and ctest starts the costliest first. So the groups above
+    # go on beside each other from the start, and the run ends with the many
+    # short tests spread over the cores rather than one long test alone.
+    foreach(check_cost IN ITEMS fixture_solutions:90 fixture_rlimits:3 fixture_stubs:10 fixture_one_wrong:9
+                                fixture_compile_error:8 fixture_missing_file:2 fixture_golden:12
+                                fixture_batch:25 bad_input:1 labs_not_attempted:70 solutions_full:45
+                                bless_check:6 release:160)
+        string(REPLACE ":" ";" check_cost "${check_cost}")
+        list(GET check_cost 0 check)
+        list(GET check_cost 1 cost)
+        if(TEST grader.${check})
+            set_tests_properties(grader.${check} PROPERTIES COST ${cost})
+        endif()
     endforeach()
 endif()

@@ -10,5 +10,5 @@ endif()
 if(TARGET solution-scanline)
     add_test(NAME scanline.solution_cases
              COMMAND bash "${_scanline_check}" solution $<TARGET_FILE:solution-scanline>)
-    set_tests_properties(scanline.solution_cases PROPERTIES TIMEOUT 300)  # ASan builds are slow
+    set_tests_properties(scanline.solution_cases PROPERTIES TIMEOUT 300 COST 7)  # ASan builds are slow; COST: see grader.cmake
 endif()

@@ -47,5 +47,5 @@ for name in $names; do
 done
 echo "ok: $n cases exit 0 with no NaN"
 ]=] bash $<TARGET_FILE:solution-transparency>)
-    set_tests_properties(lab.transparency.solution_cases PROPERTIES TIMEOUT 120)
+    set_tests_properties(lab.transparency.solution_cases PROPERTIES TIMEOUT 120 COST 6)  # COST: see grader.cmake
 endif()

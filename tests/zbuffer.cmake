@@ -11,5 +11,6 @@ endif()
 if(TARGET solution-zbuffer)
     add_test(NAME zbuffer.solution_cases
              COMMAND bash "${_zb_script}" solution_cases $<TARGET_FILE:solution-zbuffer>)
-    set_tests_properties(zbuffer.solution_cases PROPERTIES TIMEOUT 300)  # 32 processes; slow under ASan or load
+    # 32 processes; slow under ASan or load. COST: seconds, see grader.cmake.
+    set_tests_properties(zbuffer.solution_cases PROPERTIES TIMEOUT 300 COST 40)
 endif()
