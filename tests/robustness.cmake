@@ -1,11 +1,18 @@
-# The grader against hostile submissions (tests/robustness_test.sh); shares the
-# grader tests' work folder, so it takes the same lock.
+# The grader against hostile submissions (tests/robustness_test.sh). Both
+# checks grade the same class in one work folder of their own, so that they
+# run beside the grader tests: hostile_batch builds every submission and grades
+# the class uninterrupted; kill_and_resume, its fixture's user, reuses those
+# builds, kills a second batch of the class part-way, resumes it and compares
+# the two.
 if(TARGET gfx-grade)
     foreach(check IN ITEMS hostile_batch kill_and_resume)
         add_test(NAME robustness.${check}
                  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness_test.sh" ${check}
-                         $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/grade-tests-work"
-                         "${CMAKE_BINARY_DIR}/robustness-${check}")
-        set_tests_properties(robustness.${check} PROPERTIES TIMEOUT 1200 RESOURCE_LOCK grade-work)
+                         $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/robustness-work"
+                         "${CMAKE_BINARY_DIR}/robustness")
+        set_tests_properties(robustness.${check} PROPERTIES TIMEOUT 1200 RESOURCE_LOCK robustness-work)
     endforeach()
+    # COST: seconds, as in grader.cmake (a fixture's setup starts first anyway).
+    set_tests_properties(robustness.hostile_batch PROPERTIES FIXTURES_SETUP robustness-class COST 120)
+    set_tests_properties(robustness.kill_and_resume PROPERTIES FIXTURES_REQUIRED robustness-class COST 40)
 endif()

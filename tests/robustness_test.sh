@@ -3,6 +3,10 @@
 # fixture lab): every one gets its verdict, none changes anything outside its
 # output folder, and a batch killed with SIGKILL resumes to the same results.
 #   robustness_test.sh CHECK GFX_GRADE SOURCE_DIR WORK_DIR SCRATCH_DIR
+# The checks share WORK_DIR and SCRATCH_DIR: hostile_batch grades the class
+# uninterrupted into SCRATCH_DIR/out, building every submission; kill_and_resume
+# (which ctest runs after it) grades the same class again, kills that batch
+# part-way, resumes it and compares the result with hostile_batch's.
 set -u
 check=$1 grader=$2 src=$3 work=$4 scratch=$5
 fail() { echo "FAIL: $*"; exit 1; }
@@ -15,14 +19,22 @@ listener_pid=""
 cleanup() { [[ -n $listener_pid ]] && kill "$listener_pid" 2>/dev/null; }
 trap cleanup EXIT
 
-# A TCP listener on 127.0.0.1 only, on a port the kernel picks; it counts the
-# connections it accepts into a file and exits by itself after 15 minutes.
+# A TCP listener on 127.0.0.1 only, on the port of the last run if it is free
+# (the class's network fixture then stays as it was built), else on one the
+# kernel picks; it counts the connections it accepts into a file and exits by
+# itself after 15 minutes.
 start_listener() {
+    local previous
+    previous=$(cat "$scratch/port" 2>/dev/null)
     rm -f "$scratch/port" "$scratch/connections"
-    python3 - "$scratch/port" "$scratch/connections" <<'PY' &
+    python3 - "$scratch/port" "$scratch/connections" "${previous:-0}" <<'PY' &
 import socket, sys, time
 s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-s.bind(("127.0.0.1", 0))
+s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+try:
+    s.bind(("127.0.0.1", int(sys.argv[3])))
+except (OSError, ValueError, OverflowError):
+    s.bind(("127.0.0.1", 0))
 s.listen(16)
 s.settimeout(1.0)
 open(sys.argv[1], "w").write(str(s.getsockname()[1]))
@@ -64,6 +76,37 @@ make_class() {
             -e "s|@NEW_FILE_OUTSIDE@|$scratch/created-by-a-student|g" \
             -e "s|@PORT@|$(cat "$scratch/port")|g" {} +
     done
+}
+
+# The processes that a grading left behind: those started after SINCE (a
+# clock_ticks_since_boot mark taken before it) whose command line, working
+# folder or executable lies in the work folder (the submissions' builds, their
+# binaries and the folders their runs write in), forked children included.
+# Other tests that run beside this one use other work folders.
+clock_ticks_since_boot() {
+    python3 -c 'import os; print(int(float(open("/proc/uptime").read().split()[0]) * os.sysconf("SC_CLK_TCK")))'
+}
+leftovers() {  # leftovers SINCE
+    python3 - "$work" "$1" <<'PY'
+import os, sys
+work, since = sys.argv[1].rstrip("/") + "/", int(sys.argv[2])
+for pid in filter(str.isdigit, os.listdir("/proc")):
+    try:
+        cmd = open(f"/proc/{pid}/cmdline", "rb").read().replace(b"\0", b" ").decode(errors="replace")
+        stat = open(f"/proc/{pid}/stat").read()
+    except OSError:
+        continue
+    if int(stat[stat.rindex(")") + 2:].split()[19]) < since:
+        continue  # older than the grading (field 22, starttime)
+    places = []
+    for link in ("cwd", "exe"):
+        try:
+            places.append(os.readlink(f"/proc/{pid}/{link}") + "/")
+        except OSError:
+            pass
+    if work in cmd or any(p.startswith(work) for p in places):
+        print(pid, cmd[:300])
+PY
 }
 
 # Checksums of everything a submission must not change.
@@ -120,8 +163,14 @@ hostile_batch)
     make_class
     rm -rf "$scratch/out" "$scratch/created-by-a-student" && mkdir -p "$scratch/out"
     echo "the report folder's own file" >"$scratch/out/canary.txt"
+    # The solution graded alone first (the batch reuses its build): the
+    # reference cache then holds every case's image, which the checksums
+    # below guard while the hostile code runs.
+    "$grader" grade "$class/solution" "${fixture[@]}" --out "$scratch/warm" >"$scratch/warm.log" 2>&1 ||
+        { tail -30 "$scratch/warm.log"; fail "grading the solution alone failed"; }
+    [[ $(ls "$work/reference-cache" | wc -l) -ge 10 ]] || fail "the reference cache was not filled"
     fingerprint >"$scratch/before.sha"
-    procs_before=$(ls /proc | grep -c '^[0-9]')
+    since=$(clock_ticks_since_boot)
     "$grader" batch "$class" "${fixture[@]}" -j 2 --out "$scratch/out" >"$scratch/log" 2>&1
     rc=$?
     fingerprint >"$scratch/after.sha"
@@ -136,17 +185,25 @@ hostile_batch)
     [[ -x $bin ]] || fail "network fixture binary not found"
     "$bin" --scene gradient --out "$scratch/control.png" >/dev/null 2>&1
     [[ $(cat "$scratch/connections") -ge 1 ]] || fail "the network fixture cannot connect even outside the sandbox"
-    sleep 11  # the fork bomb's children sleep 10 s if any escaped
-    procs_after=$(ls /proc | grep -c '^[0-9]')
-    [[ $procs_after -lt $((procs_before + 50)) ]] || fail "processes left behind: $procs_before before, $procs_after after"
+    # Nothing a submission started may outlive the batch: the sleeper and the
+    # infinite loop would last 100 s and 60 s, the fork bomb's children 10 s.
+    # Given a few seconds to be reaped (SIGKILL is not instant).
+    for _ in $(seq 20); do [[ -z $(leftovers "$since") ]] && break; sleep 0.5; done
+    left=$(leftovers "$since")
+    [[ -z $left ]] || fail "processes left behind: $left"
     ;;
 kill_and_resume)
+    # The uninterrupted run is hostile_batch's (SCRATCH_DIR/out, its verdicts
+    # checked there); this one, of the same class with the same builds, is
+    # killed with SIGKILL part-way and resumed.
+    whole=$scratch/out
+    total=$(($(ls -d "$src"/tests/submissions/*/ | wc -l) + 2))  # and the solution and the stubs
+    [[ -s $whole/class.csv && $(ls "$whole"/*/report.json 2>/dev/null | wc -l) == "$total" ]] ||
+        fail "no uninterrupted run in $whole: robustness.hostile_batch runs first"
     start_listener
     make_class
-    # An uninterrupted run, then one killed with SIGKILL part-way and resumed.
-    rm -rf "$scratch/whole" "$scratch/killed" && mkdir -p "$scratch/out"
-    echo "the report folder's own file" >"$scratch/out/canary.txt"
-    "$grader" batch "$class" "${fixture[@]}" -j 2 --out "$scratch/whole" >"$scratch/log" 2>&1 || fail "uninterrupted batch"
+    rm -rf "$scratch/killed"
+    since=$(clock_ticks_since_boot)
     "$grader" batch "$class" "${fixture[@]}" -j 2 --out "$scratch/killed" >"$scratch/log2" 2>&1 &
     pid=$!
     for _ in $(seq 600); do
@@ -156,11 +213,11 @@ kill_and_resume)
     done
     kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
     n=$(ls "$scratch/killed"/*/report.json 2>/dev/null | wc -l)
-    [[ $n -ge 1 && $n -lt 20 ]] || fail "the kill did not land part-way ($n results)"
+    [[ $n -ge 1 && $n -lt $total ]] || fail "the kill did not land part-way ($n results)"
     "$grader" batch "$class" "${fixture[@]}" -j 2 --out "$scratch/killed" >"$scratch/log3" 2>&1 || { tail "$scratch/log3"; fail "resume failed"; }
     grep -q "$n resumed" "$scratch/log3" || fail "did not resume the $n finished results: $(tail -1 "$scratch/log3")"
     check_results "$scratch/killed" || fail "wrong verdicts after resume"
-    python3 - "$scratch/whole" "$scratch/killed" <<'PY' || fail "resumed results differ from the uninterrupted run"
+    python3 - "$whole" "$scratch/killed" <<'PY' || fail "resumed results differ from the uninterrupted run"
 import json, pathlib, sys
 def summary(d):
     out = {}
@@ -171,8 +228,16 @@ def summary(d):
 a, b = summary(sys.argv[1]), summary(sys.argv[2])
 assert a == b, {k: (a.get(k), b.get(k)) for k in set(a) | set(b) if a.get(k) != b.get(k)}
 PY
-    cut -d, -f1-4 "$scratch/whole/class.csv" >"$scratch/a.csv"; cut -d, -f1-4 "$scratch/killed/class.csv" >"$scratch/b.csv"
+    cut -d, -f1-4 "$whole/class.csv" >"$scratch/a.csv"; cut -d, -f1-4 "$scratch/killed/class.csv" >"$scratch/b.csv"
     diff "$scratch/a.csv" "$scratch/b.csv" || fail "class summaries differ"
+    # Not asserted (yet): what the SIGKILL left running. Shown, then ended, so
+    # that it cannot stay behind on the machine or trouble the next run.
+    left=$(leftovers "$since")
+    if [[ -n $left ]]; then
+        echo "note: processes left behind by the killed batch (now ended):"
+        echo "$left"
+        kill -9 $(cut -d' ' -f1 <<<"$left") 2>/dev/null
+    fi
     ;;
 *) fail "unknown check $check" ;;
 esac
