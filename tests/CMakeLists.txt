@@ -13,6 +13,11 @@ add_subdirectory(fixture_lab/labs/fixture "${CMAKE_BINARY_DIR}/tests/fixture")
 # built); tests/<lab>_test.cpp also links that lab's solution code.
 add_library(gfx_catch_main OBJECT test_main.cpp)
 target_link_libraries(gfx_catch_main PUBLIC Catch2::Catch2)
+# Catch2's own implementation (third-party: the runner, its reporters) is the
+# costliest file of the build, and of the sanitizer build the more so. At -O1,
+# and there without the instrumentation, which is for our code (the runtime's
+# checks of every allocation still cover it), it compiles in a fifth of the time.
+target_compile_options(gfx_catch_main PRIVATE -O1 $<$<BOOL:${GFX_SANITIZE}>:-fno-sanitize=all>)
 file(GLOB GFX_UNIT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 foreach(source IN LISTS GFX_UNIT_TEST_SOURCES)
     get_filename_component(name "${source}" NAME_WE)
