@@ -6,29 +6,62 @@
 #   tools/test.sh -R regex   only the ctest tests matching regex (default preset)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/setup.sh --test
 jobs=$(nproc)
 
+# Sanitizers: the unit tests (framework, labs' solutions, comparison,
+# reports) and the lab contract, rebuilt with ASan + UBSan. The sandbox's
+# tests stay out: their hostile programs run under RLIMIT_AS, which ASan's
+# shadow memory cannot live with. Line tables (-g1) are all the debug
+# information that the sanitizers' stack traces use (file, line, function);
+# they compile in about two thirds of the time of the preset's full -g.
+asan_build() {
+    cmake --preset asan -DGFX_WERROR=ON -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+        -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" >/dev/null
+    local targets=(lab-fixture solution-fixture) known t name
+    known=$(ninja -C build/asan -t targets all)
+    for t in tests/*_test.cpp; do
+        name=$(basename "$t" _test.cpp)
+        # A student release has no solutions, hence no tests of the labs' code.
+        if [[ $name != sandbox ]] && grep -q "^test-$name:" <<<"$known"; then
+            targets+=("test-$name")
+        fi
+    done
+    cmake --build --preset asan -j "$jobs" --target "${targets[@]}"
+}
+if [[ ${GFX_TEST_STAGE:-} == asan-build ]]; then  # the background build below
+    asan_build
+    exit
+fi
+
+tools/setup.sh --test
 cmake --preset default -DGFX_WERROR=ON >/dev/null
 cmake --build --preset default -j "$jobs"
 if [[ $# -gt 0 ]]; then
     exec ctest --preset default -j "$jobs" "$@"
 fi
-ctest --preset default -j "$jobs"
 
-# Sanitizers: the unit tests (framework, labs' solutions, comparison,
-# reports) and the lab contract, rebuilt with ASan + UBSan. The sandbox's
-# tests stay out: their hostile programs run under RLIMIT_AS, which ASan's
-# shadow memory cannot live with.
-cmake --preset asan -DGFX_WERROR=ON >/dev/null
-asan_targets=(lab-fixture solution-fixture)
-known=$(ninja -C build/asan -t targets all)
-for t in tests/*_test.cpp; do
-    name=$(basename "$t" _test.cpp)
-    # A student release has no solutions, hence no tests of the labs' code.
-    if [[ $name != sandbox ]] && grep -q "^test-$name:" <<<"$known"; then
-        asan_targets+=("test-$name")
+# The sanitizer build runs while the tests do, at the lowest priority, so that
+# it takes the cores the tests leave idle (a case sleeping to its time limit,
+# a one-threaded configure step) and little else. It gets a session of its
+# own whose autogroup, where the kernel has them, is lowered too: otherwise
+# the scheduler shares the cores between sessions whatever the nice value.
+mkdir -p build/asan
+asan_log=build/asan/tools-test-build.log asan_group=build/asan/tools-test-build.pgid
+rm -f "$asan_group"
+GFX_TEST_STAGE=asan-build setsid -w bash -c 'echo $$ >"$0"; echo 19 >/proc/self/autogroup 2>/dev/null
+    exec nice -n 19 bash tools/test.sh' "$asan_group" >"$asan_log" 2>&1 </dev/null &
+asan_pid=$!
+# A failed or interrupted run stops it (it is not in our process group).
+stop_asan_build() {
+    if kill -0 "$asan_pid" 2>/dev/null && [[ -s $asan_group ]]; then
+        kill -- -"$(cat "$asan_group")" 2>/dev/null || true
     fi
-done
-cmake --build --preset asan -j "$jobs" --target "${asan_targets[@]}"
+}
+trap stop_asan_build EXIT
+
+ctest --preset default -j "$jobs"
+rc=0
+wait "$asan_pid" || rc=$?
+cat "$asan_log"
+[[ $rc == 0 ]] || { echo "tools/test.sh: the sanitizer build failed (exit $rc)"; exit "$rc"; }
 ctest --preset asan -j "$jobs" -R '^(unit|contract)\.' -E '^unit\.sandbox\.'
