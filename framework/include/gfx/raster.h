@@ -1,0 +1,231 @@
+#pragma once
+// gfx/raster.h: the given triangle rasterizer of gfxlabs, the one every lab
+// draws with (the scanline lab is the one place where students write their own,
+// and tests/raster_test.cpp checks that its solution covers the same pixels).
+// The conventions it implements (window space, pixel centres, the tie rule,
+// depth) are stated in docs/conventions.md; this file holds their one
+// definition in code.
+//
+// Usage:
+//
+//   // (a) Window-space triangles. A is what is interpolated: any struct made
+//   // only of floats (float, glm::vec3, std::array<float, N>, a struct of
+//   // those) with the default policy, or any type with a lerp policy of your own.
+//   struct Color { glm::vec3 rgb; };
+//   gfx::WindowVertex<Color> a{10.0, 5.0, {{1, 0, 0}}}, b{...}, c{...};
+//   gfx::rasterize(a, b, c, width, height,
+//                  [&](int x, int y, const Color& f) { /* pixel (x, y), y up */ });
+//
+//   // The same, every interpolation step through a lab's function
+//   // (a + t (b - a) on its attributes; zbuffer::interpolate is one):
+//   gfx::rasterize(a, b, c, width, height, emit, zbuffer::interpolate);
+//
+//   // (b) Clip-space triangles (after the projection matrix): near-plane
+//   // clipping, perspective divide, gfx::viewport's mapping, optional culling,
+//   // perspective-correct attributes; emit also gets the window depth (NDC z).
+//   gfx::ClipVertex<Color> p{clip_position, {{1, 0, 0}}}, q{...}, r{...};
+//   gfx::ClipOptions options;  // near clipping, perspective-correct, no culling
+//   gfx::rasterize_clip(p, q, r, width, height, options,
+//                       [&](int x, int y, float depth, const Color& f) { ... });
+//
+// Nothing here allocates; off-screen rows and columns cost nothing.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <type_traits>
+#include <utility>
+
+namespace gfx {
+
+// Window coordinates beyond this are not drawn: the products of the edge and
+// area arithmetic (two coordinates multiplied) must stay far inside double's
+// range. Anything a scene needs (1e7 and more) is far inside.
+inline constexpr double max_window_coordinate = 1e30;
+
+// A triangle corner in window space: pixel centres at integer (x, y), x right,
+// y up (docs/conventions.md). Double, so that a corner 1e7 pixels away still
+// places the edges through the image to a small fraction of a pixel.
+template <class A>
+struct WindowVertex {
+    double x = 0.0;
+    double y = 0.0;
+    A attr{};
+};
+
+// ---- lerp policies -----------------------------------------------------------
+
+// The default policy: A is made of floats only (no padding, no other types),
+// and each float is interpolated as a + t (b - a) with t rounded to float once.
+// This form returns a exactly at t = 0 and keeps a constant field exactly
+// constant, which (1 - t) a + t b does not. The rasterizer hoists (b - a) out
+// of its pixel loop, with the same result as calling it per pixel.
+struct LerpFields {
+    template <class A>
+    A operator()(const A& a, const A& b, double t) const {
+        static_assert(std::is_trivially_copyable_v<A> && sizeof(A) % sizeof(float) == 0,
+                      "LerpFields interpolates structs made of floats only; give "
+                      "gfx::rasterize a lerp policy of your own for other types");
+        constexpr std::size_t n = sizeof(A) / sizeof(float);
+        float fa[n], fb[n];
+        std::memcpy(fa, &a, sizeof(A));
+        std::memcpy(fb, &b, sizeof(A));
+        const float tf = static_cast<float>(t);
+        for (std::size_t i = 0; i < n; ++i) fa[i] = fa[i] + tf * (fb[i] - fa[i]);
+        A out;
+        std::memcpy(&out, fa, sizeof(A));
+        return out;
+    }
+};
+
+// ---- (a) window-space triangles ----------------------------------------------
+
+namespace raster_detail {
+
+template <class A>
+constexpr bool is_float_fields = std::is_trivially_copyable_v<A> && sizeof(A) % sizeof(float) == 0;
+
+// Whether v is a corner the rasterizer can use (false for NaN too).
+template <class A>
+bool in_range(const WindowVertex<A>& v) {
+    return std::abs(v.x) <= max_window_coordinate && std::abs(v.y) <= max_window_coordinate;
+}
+
+// The tie break between sorted corners: by y, then by x, so that a triangle's
+// corners sort the same whatever order they come in.
+template <class A>
+bool below(const WindowVertex<A>& p, const WindowVertex<A>& q) {
+    return p.y < q.y || (p.y == q.y && p.x < q.x);
+}
+
+// One edge of a triangle, evaluated from its lower end (smaller y) whichever
+// triangle it belongs to, so that two triangles sharing it compute
+// bit-identical crossings: no gap and no pixel covered twice along it.
+template <class A>
+struct Edge {
+    const WindowVertex<A>* lower;
+    const WindowVertex<A>* upper;
+    double dx, dy;  // upper - lower, dy > 0 on every row the edge is crossed
+
+    Edge(const WindowVertex<A>& p, const WindowVertex<A>& q)
+        : lower(p.y <= q.y ? &p : &q),
+          upper(p.y <= q.y ? &q : &p),
+          dx(upper->x - lower->x),
+          dy(upper->y - lower->y) {}
+    // The exact crossing with row y, multiplied before divided: for corners
+    // on pixel centres the product is exact, so a centre on the edge gives
+    // exactly its x (the same expression as the scanline handout's).
+    double x_at(double y) const { return lower->x + (y - lower->y) * dx / dy; }
+    // How far along the edge row y is, for the attributes.
+    double t_at(double y) const { return (y - lower->y) / dy; }
+};
+
+// Fills the rows of a triangle whose corners are sorted (lo, mid, hi).
+template <class A, class Emit, class Lerp>
+void fill_sorted(const WindowVertex<A>& lo, const WindowVertex<A>& mid, const WindowVertex<A>& hi,
+                 int width, int height, Emit& emit, Lerp& lerp) {
+    // Rows ceil(y_lo) .. ceil(y_hi) - 1 (a centre on the bottom corner's row
+    // is in, one on the top corner's row is out), clipped to the image in
+    // double before any conversion to int.
+    const double row_first = std::max(std::ceil(lo.y), 0.0);
+    const double row_last = std::min(std::ceil(hi.y) - 1.0, static_cast<double>(height) - 1.0);
+    if (!(row_first <= row_last)) return;
+    const Edge<A> long_edge(lo, hi), lower_edge(lo, mid), upper_edge(mid, hi);
+    const double last_column = static_cast<double>(width) - 1.0;
+    for (int y = static_cast<int>(row_first), y_end = static_cast<int>(row_last); y <= y_end; ++y) {
+        const double yd = y;
+        // The short edge: lo-mid below mid's y, mid-hi from it on (a row
+        // through mid belongs to the upper edge, whose lower end is included).
+        const Edge<A>& short_edge = yd < mid.y ? lower_edge : upper_edge;
+        double x_left = long_edge.x_at(yd);
+        double x_right = short_edge.x_at(yd);
+        const Edge<A>* e_left = &long_edge;
+        const Edge<A>* e_right = &short_edge;
+        if (x_right < x_left) {
+            std::swap(x_left, x_right);
+            std::swap(e_left, e_right);
+        }
+        // Columns ceil(x_left) .. ceil(x_right) - 1: a centre on the left
+        // edge is in, one on the right edge is out.
+        const double col_first = std::max(std::ceil(x_left), 0.0);
+        const double col_last = std::min(std::ceil(x_right) - 1.0, last_column);
+        if (!(col_first <= col_last)) continue;  // empty, off-screen (or NaN)
+        const A a_left = lerp(e_left->lower->attr, e_left->upper->attr, e_left->t_at(yd));
+        const A a_right = lerp(e_right->lower->attr, e_right->upper->attr, e_right->t_at(yd));
+        // t = (x - x_left) / (x_right - x_left) across the row, as one
+        // multiplication per pixel; x_right > x_left here.
+        const double inv_span = 1.0 / (x_right - x_left);
+        const int x_first = static_cast<int>(col_first), x_last = static_cast<int>(col_last);
+        if constexpr (std::is_same_v<std::remove_cvref_t<Lerp>, LerpFields>) {
+            // LerpFields with (b - a) hoisted out of the loop: the same floats.
+            constexpr std::size_t n = sizeof(A) / sizeof(float);
+            float base[n], step[n];
+            std::memcpy(base, &a_left, sizeof(A));
+            std::memcpy(step, &a_right, sizeof(A));
+            for (std::size_t i = 0; i < n; ++i) step[i] -= base[i];
+            for (int x = x_first; x <= x_last; ++x) {
+                const float t = static_cast<float>((x - x_left) * inv_span);
+                float f[n];
+                for (std::size_t i = 0; i < n; ++i) f[i] = base[i] + t * step[i];
+                A out;
+                std::memcpy(&out, f, sizeof(A));
+                emit(x, y, static_cast<const A&>(out));
+            }
+        } else {
+            for (int x = x_first; x <= x_last; ++x)
+                emit(x, y, static_cast<const A&>(lerp(a_left, a_right, (x - x_left) * inv_span)));
+        }
+    }
+}
+
+}  // namespace raster_detail
+
+// Twice the signed area of a window-space triangle: positive when a, b, c run
+// counter-clockwise (x right, y up), the front face in OpenGL's default.
+template <class A>
+double signed_area2(const WindowVertex<A>& a, const WindowVertex<A>& b, const WindowVertex<A>& c) {
+    return (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+}
+
+// Calls emit(x, y, attributes) once for every pixel centre (x, y) of the
+// width x height image that the triangle covers, by the tie rule of
+// docs/conventions.md: the centre is inside when y_min <= y < y_max and, on
+// its row, x_left <= x < x_right; rows ceil(y_min) .. ceil(y_max) - 1, columns
+// ceil(x_left) .. ceil(x_right) - 1. Two triangles sharing an edge never both
+// cover a pixel on it, and a tiled square covers each pixel exactly once.
+// Rows from bottom to top, each left to right.
+//
+// Attributes: lerp(a, b, t) = a + t (b - a) gives them at each row's two edge
+// crossings (t along the edge from its lower end) and at each pixel between
+// them (t across the row from the left crossing), with exact unrounded
+// crossings. Window-space (screen-linear) interpolation: exact for anything
+// affine in window x and y, such as NDC depth; rasterize_clip below does
+// perspective-correct interpolation.
+//
+// Draws nothing for a triangle of zero area (collinear corners), with a NaN or
+// Inf coordinate, or with a coordinate beyond max_window_coordinate. Corner
+// order and winding do not matter. Returns whether the triangle was drawable.
+template <class A, class Emit, class Lerp = LerpFields>
+bool rasterize(const WindowVertex<A>& a, const WindowVertex<A>& b, const WindowVertex<A>& c,
+               int width, int height, Emit&& emit, Lerp&& lerp = {}) {
+    using raster_detail::below;
+    if (width <= 0 || height <= 0) return false;
+    if (!raster_detail::in_range(a) || !raster_detail::in_range(b) || !raster_detail::in_range(c))
+        return false;
+    const WindowVertex<A>* lo = &a;
+    const WindowVertex<A>* mid = &b;
+    const WindowVertex<A>* hi = &c;
+    if (below(*mid, *lo)) std::swap(lo, mid);
+    if (below(*hi, *mid)) std::swap(mid, hi);
+    if (below(*mid, *lo)) std::swap(lo, mid);
+    // From the sorted corners, so that the corners' order never decides
+    // whether a nearly flat triangle counts as flat.
+    if (signed_area2(*lo, *mid, *hi) == 0.0) return false;
+    raster_detail::fill_sorted(*lo, *mid, *hi, width, height, emit, lerp);
+    return true;
+}
+
+}  // namespace gfx
