@@ -9,8 +9,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <glm/vec2.hpp>
 #include <limits>
+#include <new>
 #include <numbers>
 #include <set>
 #include <utility>
@@ -301,4 +303,201 @@ TEST_CASE("a lab's lerp policy is used for every step") {
     CHECK(rows == 30);
     CHECK(calls == 2 * rows + pixels_drawn);
     CHECK(at_centroid == Approx(6.0).epsilon(1e-12));
+}
+
+// ---- (b) clip-space triangles ----------------------------------------------------
+
+namespace {
+
+struct Uvw {
+    float u = 0.0f;
+};
+using C = gfx::ClipVertex<Uvw>;
+
+C cv(double x, double y, double z, double w, float u = 0.0f) { return C{{x, y, z, w}, Uvw{u}}; }
+
+std::set<Pixel> clip_pixels(const C& a, const C& b, const C& c, int w, int h,
+                            const gfx::ClipOptions& options = {}) {
+    std::set<Pixel> out;
+    gfx::rasterize_clip(a, b, c, w, h, options, [&](int x, int y, float, const Uvw&) {
+        REQUIRE(out.insert({x, y}).second);
+    });
+    return out;
+}
+
+// The exact reference of a convex polygon given in eighths of a pixel: the
+// union of its fan's triangles (each pixel on a diagonal goes to one of them).
+std::set<Pixel> reference_polygon(const std::vector<std::array<std::int64_t, 2>>& p, int w, int h) {
+    std::set<Pixel> out;
+    for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+        const std::set<Pixel> part =
+            reference({p[0][0], p[0][1], p[i][0], p[i][1], p[i + 1][0], p[i + 1][1]}, w, h);
+        for (const Pixel& q : part) REQUIRE(out.insert(q).second);
+    }
+    return out;
+}
+
+// Allocations made by this thread (global operator new replaced below).
+thread_local long allocations = 0;
+
+}  // namespace
+
+void* operator new(std::size_t size) {
+    ++allocations;
+    if (void* p = std::malloc(size ? size : 1)) return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+TEST_CASE("near-plane clipping: the pixels of the analytically clipped polygon") {
+    // 64 x 64: window x = 32 ndc_x + 31.5, so NDC in 1/256 steps lands on
+    // eighths of a pixel, and every cut below is at t = 1/2 or 1/4: exact.
+    const int w = 64, h = 64;
+    auto eighths = [](double ndc) { return static_cast<std::int64_t>(8 * (32 * ndc + 31.5)); };
+    SECTION("one corner behind the near plane (w = 1 for all): a quadrilateral") {
+        // z + w: -2 at a, 2 at b and c; the cuts are the midpoints of a-b and c-a.
+        const C a = cv(-0.75, -0.5, -3, 1), b = cv(0.75, -0.25, 1, 1), c = cv(0.25, 0.75, 1, 1);
+        const auto got = clip_pixels(a, b, c, w, h);
+        // Corners in the clipper's order: the cut a-b, b, c, the cut c-a.
+        const std::vector<std::array<std::int64_t, 2>> poly = {{eighths(0.0), eighths(-0.375)},
+                                                               {eighths(0.75), eighths(-0.25)},
+                                                               {eighths(0.25), eighths(0.75)},
+                                                               {eighths(-0.25), eighths(0.125)}};
+        CHECK(got == reference_polygon(poly, w, h));
+        CHECK(got.size() > 400);
+        // Without clipping the corner is drawn (w > 0): more pixels.
+        gfx::ClipOptions no_clip;
+        no_clip.clip_near = false;
+        CHECK(clip_pixels(a, b, c, w, h, no_clip).size() > got.size());
+    }
+    SECTION("two corners behind the eye (w < 0), perspective: a triangle") {
+        // a is in front (z + w = 2 at w = 2); b and c have z + w = -2 (w = -1),
+        // cut at t = 1/2 from a; the cuts have w = 1/2.
+        const C a = cv(0.25, -0.5, 0, 2), b = cv(-1.5, 2, -1, -1), c = cv(1.5, 1, -1, -1);
+        const auto got = clip_pixels(a, b, c, w, h);
+        // Cut a-b: (-0.625, 0.75, -0.5, 0.5) -> NDC (-1.25, 1.5): partly off screen.
+        // Cut c-a: (0.875, 0.25, -0.5, 0.5) -> NDC (1.75, 0.5).
+        const std::vector<std::array<std::int64_t, 2>> poly = {{eighths(0.125), eighths(-0.25)},
+                                                               {eighths(-1.25), eighths(1.5)},
+                                                               {eighths(1.75), eighths(0.5)}};
+        CHECK(got == reference_polygon(poly, w, h));
+        CHECK(got.size() > 200);
+        // Without near clipping a corner behind the eye drops the triangle.
+        gfx::ClipOptions no_clip;
+        no_clip.clip_near = false;
+        CHECK(clip_pixels(a, b, c, w, h, no_clip).empty());
+    }
+    SECTION("wholly behind the near plane, or NaN: nothing") {
+        CHECK(clip_pixels(cv(0, 0, -3, 1), cv(1, 0, -2, 1), cv(0, 1, -5, 1), w, h).empty());
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        CHECK(clip_pixels(cv(0, 0, 0, nan), cv(1, 0, 0, 1), cv(0, 1, 0, 1), w, h).empty());
+        CHECK(clip_pixels(cv(nan, 0, 0, 1), cv(1, 0, 0, 1), cv(0, 1, 0, 1), w, h).empty());
+    }
+    SECTION("a quad split into two triangles crossing the plane: each pixel once") {
+        // Clipped along the shared diagonal's cut, which both compute alike.
+        std::vector<int> count(static_cast<std::size_t>(w * h), 0);
+        const C p00 = cv(-0.9, -0.8, -2.3, 1.1), p10 = cv(0.7, -0.9, 0.9, 1.3),
+                p11 = cv(0.8, 0.7, 0.4, 1.7), p01 = cv(-0.7, 0.9, -1.9, 0.9);
+        for (const auto& t : {std::array<C, 3>{p00, p10, p11}, std::array<C, 3>{p11, p01, p00}})
+            gfx::rasterize_clip(t[0], t[1], t[2], w, h, {}, [&](int x, int y, float, const Uvw&) {
+                ++count[static_cast<std::size_t>(y * w + x)];
+            });
+        CHECK(*std::max_element(count.begin(), count.end()) == 1);
+        CHECK(std::count(count.begin(), count.end(), 1) > 500);
+    }
+}
+
+TEST_CASE("perspective-correct interpolation: the value at the surface point seen") {
+    // A triangle in clip space (w from 1 to 4); u is linear over it in clip
+    // space. At pixel (x, y), the surface point P(s, r) = p0 + s e1 + r e2 with
+    // P.x = nx P.w and P.y = ny P.w (nx, ny: the pixel centre's NDC) gives u.
+    const int w = 80, h = 60;
+    const glm::dvec4 p0(-1.8, -1.5, -0.5, 2.0), p1(3.6, -0.8, 1.0, 4.0), p2(-0.2, 0.9, 0.2, 1.0);
+    const float u0 = 0.0f, u1 = 1.0f, u2 = 0.25f;
+    const glm::dvec4 e1 = p1 - p0, e2 = p2 - p0;
+    auto analytic = [&](int x, int y, double& u, double& z_ndc) {
+        const double nx = (x + 0.5) / (0.5 * w) - 1.0, ny = (y + 0.5) / (0.5 * h) - 1.0;
+        // (e1.x - nx e1.w) s + (e2.x - nx e2.w) r = nx p0.w - p0.x, and the same for y.
+        const double a = e1.x - nx * e1.w, b = e2.x - nx * e2.w, e = nx * p0.w - p0.x;
+        const double c = e1.y - ny * e1.w, d = e2.y - ny * e2.w, f = ny * p0.w - p0.y;
+        const double det = a * d - b * c;
+        const double s = (e * d - b * f) / det, r = (a * f - e * c) / det;
+        u = u0 + s * (u1 - u0) + r * (u2 - u0);
+        const glm::dvec4 p = p0 + s * e1 + r * e2;
+        z_ndc = p.z / p.w;
+    };
+    const C a{p0, {u0}}, b{p1, {u1}}, c{p2, {u2}};
+    int count = 0;
+    double worst_linear = 0.0;
+    gfx::rasterize_clip(a, b, c, w, h, {}, [&](int x, int y, float depth, const Uvw& v) {
+        double u, z;
+        analytic(x, y, u, z);
+        ++count;
+        REQUIRE(v.u == Approx(u).margin(2e-5));
+        REQUIRE(depth == Approx(z).margin(2e-5));
+    });
+    CHECK(count > 500);
+    // Screen-linear interpolation differs (by far more than rounding) where w varies.
+    gfx::ClipOptions linear;
+    linear.interpolation = gfx::Interpolation::screen_linear;
+    gfx::rasterize_clip(a, b, c, w, h, linear, [&](int x, int y, float depth, const Uvw& v) {
+        double u, z;
+        analytic(x, y, u, z);
+        worst_linear = std::max(worst_linear, std::abs(v.u - u));
+        REQUIRE(depth == Approx(z).margin(2e-5));  // depth is affine: the same either way
+    });
+    CHECK(worst_linear > 0.05);
+}
+
+TEST_CASE("a lab's lerp policy in clip space: perspective-correct through it too") {
+    // The same triangle as above, u as a double through a policy of its own.
+    const int w = 80, h = 60;
+    using D = gfx::ClipVertex<double>;
+    const D a{{-1.8, -1.5, -0.5, 2.0}, 0.0}, b{{3.6, -0.8, 1.0, 4.0}, 1.0},
+        c{{-0.2, 0.9, 0.2, 1.0}, 0.25};
+    std::vector<double> with_policy;
+    std::vector<float> with_fields;
+    auto lerp = [](double p, double q, double t) { return p + t * (q - p); };
+    gfx::rasterize_clip(
+        a, b, c, w, h, {}, [&](int, int, float, double u) { with_policy.push_back(u); }, lerp);
+    const C fa{a.position, {0.0f}}, fb{b.position, {1.0f}}, fc{c.position, {0.25f}};
+    gfx::rasterize_clip(fa, fb, fc, w, h, {},
+                        [&](int, int, float, const Uvw& u) { with_fields.push_back(u.u); });
+    REQUIRE(with_policy.size() == with_fields.size());
+    for (std::size_t i = 0; i < with_policy.size(); ++i)
+        REQUIRE(with_policy[i] == Approx(with_fields[i]).margin(2e-5));
+}
+
+TEST_CASE("back-face culling by winding in window space") {
+    const int w = 32, h = 32;
+    const C a = cv(-0.5, -0.5, 0, 1), b = cv(0.5, -0.5, 0, 1), c = cv(0, 0.5, 0, 1);  // ccw
+    gfx::ClipOptions back, front;
+    back.cull = gfx::Cull::back;
+    front.cull = gfx::Cull::front;
+    const auto ccw = clip_pixels(a, b, c, w, h);
+    REQUIRE(!ccw.empty());
+    CHECK(clip_pixels(a, b, c, w, h, back) == ccw);
+    CHECK(clip_pixels(a, b, c, w, h, front).empty());
+    CHECK(clip_pixels(a, c, b, w, h, back).empty());
+    CHECK(clip_pixels(a, c, b, w, h, front) == ccw);
+    CHECK(clip_pixels(a, c, b, w, h) == ccw);
+}
+
+TEST_CASE("the rasterizer allocates nothing per triangle") {
+    gfx::Pcg32 rng(9);
+    long emitted = 0;
+    const long before = allocations;
+    for (int i = 0; i < 300; ++i) {
+        auto r = [&] { return static_cast<double>(rng.uniform(-1.5f, 1.5f)); };
+        const C a = cv(r(), r(), r(), 1.0 + r() / 2), b = cv(r(), r(), r(), 1.0),
+                c = cv(r(), r(), r(), 0.7 + r() / 3);
+        gfx::ClipOptions o;
+        o.clip_far = i % 2 == 0;
+        gfx::rasterize_clip(a, b, c, 64, 64, o, [&](int, int, float, const Uvw&) { ++emitted; });
+        gfx::rasterize(vtx(r() * 40, r() * 40), vtx(r() * 40, r() * 40), vtx(r() * 40, r() * 40),
+                       64, 64, [&](int, int, const Scalar&) { ++emitted; });
+    }
+    CHECK(allocations == before);
+    CHECK(emitted > 10000);
 }

@@ -228,4 +228,175 @@ bool rasterize(const WindowVertex<A>& a, const WindowVertex<A>& b, const WindowV
     return true;
 }
 
+// ---- (b) clip-space triangles ------------------------------------------------
+
+// A triangle corner in clip space (after the projection matrix, before the
+// perspective divide), in double, and the attributes it carries.
+template <class A>
+struct ClipVertex {
+    glm::dvec4 position{0.0, 0.0, 0.0, 1.0};
+    A attr{};
+};
+
+// Which faces rasterize_clip drops, by their winding in window space (x
+// right, y up): front faces run counter-clockwise, OpenGL's default.
+enum class Cull { none, back, front };
+
+// How attributes vary across the window: perspective-correct (each attribute
+// divided by w, it and 1/w interpolated in window space, then divided per
+// fragment: the value at the surface point seen through the pixel centre), or
+// screen-linear (interpolated in window space as they are, like depth).
+enum class Interpolation { perspective, screen_linear };
+
+struct ClipOptions {
+    // Clip against OpenGL's near plane z = -w (NDC z = -1), keeping z >= -w:
+    // what is behind the eye or nearer than the plane is cut off. Without it
+    // a triangle with a corner at w <= 0 is dropped whole.
+    bool clip_near = true;
+    // Also clip against the far plane z = w (NDC z = 1).
+    bool clip_far = false;
+    Cull cull = Cull::none;
+    Interpolation interpolation = Interpolation::perspective;
+};
+
+namespace raster_detail {
+
+// What the window-space pass carries for rasterize_clip: NDC z (affine in
+// window space), 1/w, and the attributes (divided by w when perspective-correct).
+template <class A>
+struct Carried {
+    float z;
+    float inv_w;
+    A attr;
+};
+
+// The lab's lerp on the attributes, a + t (b - a) in float on the two scalars.
+template <class Lerp>
+struct CarriedLerp {
+    Lerp& lerp;
+    template <class A>
+    Carried<A> operator()(const Carried<A>& a, const Carried<A>& b, double t) const {
+        const float tf = static_cast<float>(t);
+        return {a.z + tf * (b.z - a.z), a.inv_w + tf * (b.inv_w - a.inv_w),
+                lerp(a.attr, b.attr, t)};
+    }
+};
+
+// Clips the convex polygon `in` (n corners) to the half-space where
+// distance(v) >= 0, into `out`; returns the new corner count (at most n + 1).
+// Each crossing edge is cut from its inside corner, so that two triangles
+// sharing the edge get the same cut point to the bit.
+template <class A, class Distance, class Lerp>
+int clip_polygon(const ClipVertex<A>* in, int n, ClipVertex<A>* out, Distance distance,
+                 Lerp& lerp) {
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+        const ClipVertex<A>& p = in[i];
+        const ClipVertex<A>& q = in[(i + 1) % n];
+        const double dp = distance(p.position), dq = distance(q.position);
+        if (dp >= 0.0) out[m++] = p;
+        if ((dp >= 0.0) != (dq >= 0.0)) {
+            const ClipVertex<A>& inside = dp >= 0.0 ? p : q;
+            const ClipVertex<A>& outside = dp >= 0.0 ? q : p;
+            const double d_in = dp >= 0.0 ? dp : dq, d_out = dp >= 0.0 ? dq : dp;
+            const double t = d_in / (d_in - d_out);  // in [0, 1): d_in >= 0 > d_out
+            out[m++] = ClipVertex<A>{inside.position + t * (outside.position - inside.position),
+                                     lerp(inside.attr, outside.attr, t)};
+        }
+    }
+    return m;
+}
+
+}  // namespace raster_detail
+
+// Window x and y of a clip-space position: the perspective divide, then
+// gfx::viewport's mapping (gfx/camera.h) in double. z is NDC z, kept as is.
+inline glm::dvec3 clip_to_window(const glm::dvec4& clip, int width, int height) {
+    const double hw = 0.5 * width, hh = 0.5 * height;
+    const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+    return {hw * ndc.x + (hw - 0.5), hh * ndc.y + (hh - 0.5), ndc.z};
+}
+
+// Calls emit(x, y, depth, attributes) for every pixel centre of the width x
+// height image that the triangle covers after clipping (options), with the
+// tie rule of rasterize above. depth is NDC z (-1 at the near plane, 1 at the
+// far one), interpolated linearly in window space, where it is affine.
+// The lerp policy is as for rasterize; it also cuts the attributes at the
+// clip planes, and with perspective-correct interpolation it scales them:
+// lerp(A{}, a, s) must be s a (A{} is zero), as it is for a + t (b - a).
+// A clipped triangle is a convex polygon of up to 5 corners, drawn as a fan
+// of triangles; nothing is allocated.
+template <class A, class Emit, class Lerp = LerpFields>
+void rasterize_clip(const ClipVertex<A>& a, const ClipVertex<A>& b, const ClipVertex<A>& c,
+                    int width, int height, const ClipOptions& options, Emit&& emit,
+                    Lerp&& lerp = {}) {
+    using raster_detail::Carried;
+    if (width <= 0 || height <= 0) return;
+    ClipVertex<A> poly[5] = {a, b, c}, scratch[5];
+    int n = 3;
+    if (options.clip_near) {
+        n = raster_detail::clip_polygon(
+            poly, n, scratch, [](const glm::dvec4& p) { return p.z + p.w; }, lerp);
+        std::copy(scratch, scratch + n, poly);
+    }
+    if (options.clip_far && n >= 3) {
+        n = raster_detail::clip_polygon(
+            poly, n, scratch, [](const glm::dvec4& p) { return p.w - p.z; }, lerp);
+        std::copy(scratch, scratch + n, poly);
+    }
+    if (n < 3) return;
+
+    const bool perspective = options.interpolation == Interpolation::perspective;
+    WindowVertex<Carried<A>> win[5];
+    for (int i = 0; i < n; ++i) {
+        const glm::dvec4& p = poly[i].position;
+        // Behind the eye (possible only without near clipping), or NaN.
+        if (!(p.w > 0.0)) return;
+        const glm::dvec3 w = clip_to_window(p, width, height);
+        const double inv_w = 1.0 / p.w;
+        win[i].x = w.x;
+        win[i].y = w.y;
+        win[i].attr.z = static_cast<float>(w.z);
+        win[i].attr.inv_w = static_cast<float>(inv_w);
+        if (perspective)
+            win[i].attr.attr = lerp(A{}, poly[i].attr, inv_w);
+        else
+            win[i].attr.attr = poly[i].attr;
+    }
+
+    auto emit_fragment = [&](int x, int y, const Carried<A>& f) {
+        if (!perspective) {
+            emit(x, y, f.z, static_cast<const A&>(f.attr));
+            return;
+        }
+        // Back from attribute / w to the attribute: one division per fragment.
+        const float w = 1.0f / f.inv_w;
+        if constexpr (std::is_same_v<std::remove_cvref_t<Lerp>, LerpFields>) {
+            constexpr std::size_t k = sizeof(A) / sizeof(float);
+            float v[k];
+            std::memcpy(v, &f.attr, sizeof(A));
+            for (std::size_t i = 0; i < k; ++i) v[i] *= w;
+            A out;
+            std::memcpy(&out, v, sizeof(A));
+            emit(x, y, f.z, static_cast<const A&>(out));
+        } else {
+            emit(x, y, f.z, static_cast<const A&>(lerp(A{}, f.attr, w)));
+        }
+    };
+    for (int i = 1; i + 1 < n; ++i) {
+        const WindowVertex<Carried<A>>& p = win[0];
+        const WindowVertex<Carried<A>>& q = win[i];
+        const WindowVertex<Carried<A>>& r = win[i + 1];
+        const double area = signed_area2(p, q, r);
+        if (options.cull == Cull::back && area < 0.0) continue;   // clockwise: a back face
+        if (options.cull == Cull::front && area > 0.0) continue;  // counter-clockwise: a front face
+        if constexpr (std::is_same_v<std::remove_cvref_t<Lerp>, LerpFields>) {
+            rasterize(p, q, r, width, height, emit_fragment, LerpFields{});
+        } else {
+            rasterize(p, q, r, width, height, emit_fragment,
+                      raster_detail::CarriedLerp<std::remove_reference_t<Lerp>>{lerp});
+        }
+    }
+}
+
 }  // namespace gfx
