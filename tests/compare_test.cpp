@@ -1,6 +1,6 @@
-// The grader's image comparison (grader/src/compare.h, flip.h, ssim.h,
+// The grader's image comparison (grader/metrics/compare.h, flip.h, ssim.h,
 // diff_command.h): known answers, and the properties the FLIP paper states.
-#include "compare.h"
+#include "metrics/compare.h"
 
 #include <gfx/error.h>
 #include <gfx/image.h>
@@ -14,10 +14,10 @@
 #include <sstream>
 #include <tuple>
 
-#include "convolve.h"
+#include "metrics/convolve.h"
 #include "diff_command.h"
-#include "flip.h"
-#include "ssim.h"
+#include "metrics/flip.h"
+#include "metrics/ssim.h"
 
 namespace fs = std::filesystem;
 using gfx::ImageRgbF;

@@ -12,7 +12,7 @@ target_link_libraries(gfx-diff PRIVATE gfx_grader_lib)
 gfx_target_warnings(gfx-diff)
 
 add_executable(gfx-diff-bench diff_bench.cpp)
-target_link_libraries(gfx-diff-bench PRIVATE gfx_grader_lib)
+target_link_libraries(gfx-diff-bench PRIVATE gfx_metrics)
 gfx_target_warnings(gfx-diff-bench)
 set_target_properties(gfx-diff gfx-diff-bench PROPERTIES
                       RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -12,10 +12,10 @@
 #include <functional>
 #include <glm/common.hpp>
 
-#include "compare.h"
-#include "convolve.h"
-#include "flip.h"
-#include "ssim.h"
+#include "metrics/compare.h"
+#include "metrics/convolve.h"
+#include "metrics/flip.h"
+#include "metrics/ssim.h"
 
 namespace {
 

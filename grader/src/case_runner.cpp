@@ -11,7 +11,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "compare.h"
+#include "metrics/compare.h"
 #include "files.h"
 #include "grade.h"
 #include "hash.h"

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "compare.h"
+#include "metrics/compare.h"
 
 namespace gfx::grade {
 

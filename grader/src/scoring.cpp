@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-#include "compare.h"
+#include "metrics/compare.h"
 #include "grade.h"
 #include "report.h"
 

@@ -1,4 +1,4 @@
-#include "flip.h"
+#include "metrics/flip.h"
 
 #include <algorithm>
 #include <array>
@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "convolve.h"
-#include "simd.h"
+#include "metrics/convolve.h"
+#include "metrics/simd.h"
 
 namespace gfx::grade {
 

@@ -1,10 +1,10 @@
-#include "convolve.h"
+#include "metrics/convolve.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
-#include "simd.h"
+#include "metrics/simd.h"
 
 namespace gfx::grade {
 

@@ -1,4 +1,4 @@
-#include "compare.h"
+#include "metrics/compare.h"
 
 #include <fmt/format.h>
 #include <gfx/error.h>
@@ -14,8 +14,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "simd.h"
-#include "ssim.h"
+#include "metrics/simd.h"
+#include "metrics/ssim.h"
 
 namespace gfx::grade {
 

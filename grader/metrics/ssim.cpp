@@ -1,11 +1,11 @@
-#include "ssim.h"
+#include "metrics/ssim.h"
 
 #include <algorithm>
 #include <memory>
 #include <stdexcept>
 #include <vector>
 
-#include "convolve.h"
+#include "metrics/convolve.h"
 
 namespace gfx::grade {
 

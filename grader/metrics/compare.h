@@ -35,8 +35,8 @@
 
 #include <vector>
 
-#include "flip.h"
-#include "result.h"
+#include "metrics/flip.h"
+#include "metrics/metrics.h"
 
 namespace gfx::grade {
 
