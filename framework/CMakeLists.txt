@@ -4,6 +4,7 @@ set(GFX_FRAMEWORK_SOURCES
     src/image.cpp
     src/manifest.cpp
     src/scene.cpp
+    src/sweep.cpp
     src/todo.cpp
 )
 foreach(optional mesh camera)

@@ -95,6 +95,7 @@ int LabApp::run_checked(int argc, char** argv) {
     bool list = false, json = false, window = false, time = false;
     std::string scene_name, case_name, out, size;
     std::vector<std::string> params;
+    std::string sweep_dir;
     cli.add_flag("--list", list, "List the scenes and grading cases");
     cli.add_flag("--json", json, "With --list: print JSON");
     cli.add_option("--scene", scene_name, "Scene to render");
@@ -104,6 +105,10 @@ int LabApp::run_checked(int argc, char** argv) {
     cli.add_option("--param", params, "Scene parameter key=value (repeatable)");
     cli.add_flag("--window", window, "Show the scene in an interactive window");
     cli.add_flag("--time", time, "Print the render time as one JSON line");
+    CLI::Option* sweep = cli.add_option("--sweep", sweep_dir,
+                                        "Error against run time over a ladder of settings, "
+                                        "written to DIR (default: sweep)")
+                             ->expected(0, 1);
     try {
         cli.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -166,17 +171,18 @@ int LabApp::run_checked(int argc, char** argv) {
         request.height = c->height;
         for (const auto& [k, v] : c->params) request.params.set(k, v);
     }
-    if (scene_name.empty()) {
+    if (sweep->count() > 0 && !sweep_) throw InputError("--sweep: lab " + lab_ + " has no sweep");
+    if (scene_name.empty() && sweep->count() == 0) {
         throw InputError("no --scene given (scenes: " + [&] {
             std::string names;
             for (const Scene& s : scenes_.all()) names += (names.empty() ? "" : ", ") + s.name;
             return names;
         }() + ")");
     }
-    const Scene* scene = scenes_.find(scene_name);
-    if (!scene) throw InputError("--scene " + scene_name + ": no such scene (see --list)");
+    const Scene* scene = scene_name.empty() ? nullptr : scenes_.find(scene_name);
+    if (!scene && !scene_name.empty()) throw InputError("--scene " + scene_name + ": no such scene (see --list)");
     if (!size.empty()) parse_size(size, request.width, request.height);
-    if (request.width == 0) {
+    if (request.width == 0 && scene) {
         request.width = scene->width;
         request.height = scene->height;
     }
@@ -191,7 +197,8 @@ int LabApp::run_checked(int argc, char** argv) {
         if (ext != ".png" && ext != ".hdr" && ext != ".pfm")
             throw InputError("--out " + out + ": unknown image format (expected .png, .hdr or .pfm)");
     }
-    if (window) return show_scene_in_window(*scene, request);
+    if (sweep->count() > 0) return run_sweep(scene, std::move(request), sweep_dir);
+    if (window) return window_ ? window_(*scene, request) : show_scene_in_window(*scene, request);
     if (out.empty() && !time)
         throw InputError("nothing to do: give --out FILE, --time or --window");
 
@@ -212,6 +219,18 @@ int LabApp::run_checked(int argc, char** argv) {
         return exit_code::not_implemented;
     }
     return exit_code::ok;
+}
+
+int LabApp::run_sweep(const Scene* scene, RenderRequest request, const std::string& dir) {
+    SweepRequest sweep{scene, std::move(request), dir.empty() ? "sweep" : dir};
+    SweepTable table = sweep_(sweep);
+    write_sweep(sweep.dir, table);
+    std::cout << sweep_markdown(table) << "\n";
+    for (const char* name : {"sweep.csv", "sweep.md", "sweep.svg"})
+        std::cout << "wrote " << (sweep.dir / name).string() << "\n";
+    std::vector<std::string> todos = todos_reached();
+    for (const std::string& t : todos) std::cerr << "not implemented: " << t << "\n";
+    return todos.empty() ? exit_code::ok : exit_code::not_implemented;
 }
 
 }  // namespace gfx
