@@ -10,6 +10,7 @@ find_package(tomlplusplus CONFIG REQUIRED)   # libtomlplusplus-dev
 find_package(tinyobjloader CONFIG REQUIRED)  # libtinyobjloader-dev
 find_package(Threads REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # libstb-dev
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)  # libopenexr-dev
 
 set(GFX_LEFT_OUT "")
 find_package(glfw3 CONFIG QUIET)             # libglfw3-dev

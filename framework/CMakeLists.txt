@@ -2,6 +2,7 @@
 set(GFX_FRAMEWORK_SOURCES
     src/app.cpp
     src/image.cpp
+    src/image_exr.cpp
     src/manifest.cpp
     src/scene.cpp
     src/sweep.cpp
@@ -20,7 +21,7 @@ endif()
 
 set(GFX_PREBUILT_FRAMEWORK "" CACHE FILEPATH
     "A libgfx_framework.a built from this same tree: link it instead of compiling the framework")
-set(_gfx_framework_private_deps PkgConfig::STB CLI11::CLI11 nlohmann_json::nlohmann_json
+set(_gfx_framework_private_deps PkgConfig::STB PkgConfig::OPENEXR CLI11::CLI11 nlohmann_json::nlohmann_json
     tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader Threads::Threads)
 set(_gfx_with_window OFF)
 if(GFX_HAVE_GLFW AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/window.cpp")

@@ -466,3 +466,72 @@ TEST_CASE("image: read_file reads to the end and names the file it cannot read",
         fs::permissions(tmp / "data.bin", fs::perms::owner_all);
     }
 }
+
+// ---- OpenEXR ---------------------------------------------------------------
+
+TEST_CASE("image: float RGB round-trips OpenEXR bit for bit", "[image][exr]") {
+    TempDir tmp;
+    const gfx::ImageRgbF img = hdr_test_image();
+    gfx::save_exr(tmp / "round.exr", img);
+    CHECK(gfx::load_exr(tmp / "round.exr") == img);
+    CHECK(gfx::load_float_image(tmp / "round.exr") == img);
+    // The magic number and version: a real OpenEXR file, not our own layout.
+    const std::string bytes = read_bytes(tmp / "round.exr");
+    REQUIRE(bytes.size() > 8);
+    CHECK(std::memcmp(bytes.data(), "\x76\x2f\x31\x01", 4) == 0);
+    // Saving twice gives the same bytes (deterministic outputs).
+    gfx::save_exr(tmp / "again.exr", img);
+    CHECK(read_bytes(tmp / "again.exr") == bytes);
+
+    // Radiance over twelve orders of magnitude, and a one-pixel image.
+    gfx::ImageRgbF wide(3, 1);
+    wide.at(0, 0) = {1e-6f, 1.0f, 1e6f};
+    wide.at(1, 0) = {0.0f, 65504.0f, 3.0e38f};
+    wide.at(2, 0) = {-2.5f, 1e-30f, 0.1f};
+    gfx::save_exr(tmp / "wide.exr", wide);
+    CHECK(gfx::load_exr(tmp / "wide.exr") == wide);
+    gfx::ImageRgbF one(1, 1, {0.25f, 0.5f, 4.0f});
+    gfx::save_exr(tmp / "one.exr", one);
+    CHECK(gfx::load_exr(tmp / "one.exr") == one);
+}
+
+TEST_CASE("image: bad and truncated OpenEXR files throw InputError naming the file",
+          "[image][exr]") {
+    auto exr = [](const fs::path& p) { gfx::load_exr(p); };
+    auto any = [](const fs::path& p) { gfx::load_float_image(p); };
+    TempDir tmp;
+    check_throws_naming(exr, tmp / "no_such_file.exr", "no such file");
+    check_throws_naming(exr, tmp.path(), "folder");
+    write_bytes(tmp / "garbage.exr", "this is not an image at all");
+    check_throws_naming(exr, tmp / "garbage.exr", "not an OpenEXR file");
+    write_bytes(tmp / "empty.exr", "");
+    check_throws_naming(exr, tmp / "empty.exr", "not an OpenEXR file");
+    gfx::save_png(tmp / "good.png", gfx::ImageRgba8(4, 4));
+    fs::copy_file(tmp / "good.png", tmp / "png_inside.exr");
+    check_throws_naming(exr, tmp / "png_inside.exr", "not an OpenEXR file");
+
+    // Every cut of a small file: loads whole (only possible for the whole
+    // file) or throws, never a partly black image.
+    gfx::ImageRgbF img(9, 5);
+    gfx::Pcg32 rng(11);
+    for (auto& p : img.pixels()) p = {rng.uniform(0.5f, 1.0f), rng.uniform(1.0f, 1e4f), 0.5f};
+    gfx::save_exr(tmp / "a.exr", img);
+    const std::string bytes = read_bytes(tmp / "a.exr");
+    const fs::path cut = tmp / "cut.exr";
+    for (std::size_t n = 0; n < bytes.size(); ++n) {
+        write_bytes(cut, bytes.substr(0, n));
+        INFO("OpenEXR cut to " << n << " of " << bytes.size() << " bytes");
+        check_throws_naming(exr, cut);
+    }
+    check_throws_naming(any, cut);
+    // A corrupt pixel block (bytes flipped in the compressed data) as well.
+    std::string flipped = bytes;
+    for (std::size_t i = flipped.size() - 40; i < flipped.size(); ++i) flipped[i] = static_cast<char>(~flipped[i]);
+    write_bytes(tmp / "flipped.exr", flipped);
+    try {
+        const gfx::ImageRgbF got = gfx::load_exr(tmp / "flipped.exr");
+        CHECK(got.width() == 9);  // zlib did not notice: the size must still be right
+    } catch (const gfx::InputError& e) {
+        CHECK(std::string(e.what()).find("flipped.exr") != std::string::npos);
+    }
+}

@@ -64,14 +64,15 @@ void save_frame(const std::string& path, const Frame& frame) {
     if (ext == ".png") {
         if (auto* img = std::get_if<ImageRgba8>(&frame)) save_png(path, *img);
         else save_png(path, to_8bit(std::get<ImageRgbF>(frame)));
-    } else if (ext == ".hdr" || ext == ".pfm") {
+    } else if (ext == ".hdr" || ext == ".pfm" || ext == ".exr") {
         ImageRgbF img = std::holds_alternative<ImageRgbF>(frame)
                             ? std::get<ImageRgbF>(frame)
                             : to_float(std::get<ImageRgba8>(frame));
         if (ext == ".hdr") save_hdr(path, img);
+        else if (ext == ".exr") save_exr(path, img);
         else save_pfm(path, img);
     } else {
-        throw InputError("--out " + path + ": unknown image format (expected .png, .hdr or .pfm)");
+        throw InputError("--out " + path + ": unknown image format (expected .png, .hdr, .pfm or .exr)");
     }
 }
 
@@ -100,7 +101,7 @@ int LabApp::run_checked(int argc, char** argv) {
     cli.add_flag("--json", json, "With --list: print JSON");
     cli.add_option("--scene", scene_name, "Scene to render");
     cli.add_option("--case", case_name, "Grading case to render (its scene, size and params)");
-    cli.add_option("--out", out, "Output image (.png, .hdr or .pfm)");
+    cli.add_option("--out", out, "Output image (.png, .hdr, .pfm or .exr)");
     cli.add_option("--size", size, "Output size WIDTHxHEIGHT");
     cli.add_option("--param", params, "Scene parameter key=value (repeatable)");
     cli.add_flag("--window", window, "Show the scene in an interactive window");
@@ -194,8 +195,8 @@ int LabApp::run_checked(int argc, char** argv) {
     }
     if (!out.empty()) {
         std::string ext = lower_extension(out);
-        if (ext != ".png" && ext != ".hdr" && ext != ".pfm")
-            throw InputError("--out " + out + ": unknown image format (expected .png, .hdr or .pfm)");
+        if (ext != ".png" && ext != ".hdr" && ext != ".pfm" && ext != ".exr")
+            throw InputError("--out " + out + ": unknown image format (expected .png, .hdr, .pfm or .exr)");
     }
     if (sweep->count() > 0) return run_sweep(scene, std::move(request), sweep_dir);
     if (window) return window_ ? window_(*scene, request) : show_scene_in_window(*scene, request);

@@ -343,6 +343,7 @@ ImageRgbF load_float_image(const fs::path& path) {
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".hdr") return load_hdr(path);
     if (ext == ".pfm") return load_pfm(path);
+    if (ext == ".exr") return load_exr(path);
     if (ext == ".png") {
         ImageRgba8 png = load_png(path);
         ImageRgbF out(png.width(), png.height());
@@ -359,7 +360,7 @@ ImageRgbF load_float_image(const fs::path& path) {
         }
         return out;
     }
-    fail(path, "unknown image format '" + ext + "' (expected .png, .hdr or .pfm)");
+    fail(path, "unknown image format '" + ext + "' (expected .png, .hdr, .pfm or .exr)");
 }
 
 }  // namespace gfx

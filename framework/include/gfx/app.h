@@ -66,8 +66,8 @@ class LabApp {
     WindowFunction window_;
 };
 
-// Saves a frame by the extension of `path` (.png for 8-bit; .hdr or .pfm for
-// float; an 8-bit frame may also go to .hdr/.pfm and a float one to .png).
+// Saves a frame by the extension of `path` (.png for 8-bit; .hdr, .pfm or .exr for
+// float; an 8-bit frame may also go to .hdr/.pfm/.exr and a float one to .png).
 void save_frame(const std::string& path, const Frame& frame);
 
 }  // namespace gfx

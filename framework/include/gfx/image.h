@@ -92,8 +92,13 @@ ImageRgbF load_hdr(const std::filesystem::path& path);   // Radiance RGBE
 void save_hdr(const std::filesystem::path& path, const ImageRgbF& image);
 ImageRgbF load_pfm(const std::filesystem::path& path);   // portable float map (PF)
 void save_pfm(const std::filesystem::path& path, const ImageRgbF& image);
+// OpenEXR (libopenexr): reads R, G, B (or Y, as grey) of any pixel type from
+// the first part, its data window as the image; writes 32-bit float RGB,
+// ZIP-compressed (lossless: a float image reads back bit for bit).
+ImageRgbF load_exr(const std::filesystem::path& path);
+void save_exr(const std::filesystem::path& path, const ImageRgbF& image);
 
-// Any of the three by extension (.png is turned into linear float RGB / 255).
+// Any of the four by extension (.png is turned into float RGB q / 255).
 ImageRgbF load_float_image(const std::filesystem::path& path);
 
 // Files: the one way every part of gfxlabs reads a whole file, names a
