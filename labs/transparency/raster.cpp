@@ -2,6 +2,7 @@
 
 #include <gfx/camera.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "composite.h"

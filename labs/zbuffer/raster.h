@@ -16,15 +16,14 @@
 // with exact (unrounded) crossing positions. It calls zbuffer::interpolate
 // (zbuffer.cpp) for every one of those steps, so the attributes you add there
 // are carried exactly like colour.
-#include <cmath>
-#include <cstddef>
-#include <vector>
-
-#include <glm/vec4.hpp>
-
 #include <gfx/camera.h>
 #include <gfx/image.h>
 #include <gfx/raster.h>
+
+#include <cmath>
+#include <cstddef>
+#include <glm/vec4.hpp>
+#include <vector>
 
 namespace zbuffer {
 
@@ -54,7 +53,8 @@ class DepthBuffer {
     // A fresh buffer holds 0 everywhere, the front, like memory nobody has
     // cleared: nothing passes the depth test until clear_depth has run.
     DepthBuffer(int width, int height)
-        : width_(width), height_(height),
+        : width_(width),
+          height_(height),
           values_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.0f) {}
 
     int width() const { return width_; }
