@@ -10,7 +10,8 @@ add_subdirectory(fixture_lab/labs/fixture "${CMAKE_BINARY_DIR}/tests/fixture")
 # Each tests/<name>_test.cpp is its own executable test-<name>, so that one
 # module's test being rewritten never stops the others from building. Every
 # test links the framework (and headless GL and the grader's library where
-# built); tests/<lab>_test.cpp also links that lab's solution code.
+# built); tests/<lab>_test.cpp and tests/<lab>_<topic>_test.cpp also link
+# that lab's solution code.
 add_library(gfx_catch_main OBJECT test_main.cpp)
 target_link_libraries(gfx_catch_main PUBLIC Catch2::Catch2)
 # Catch2's own implementation (third-party: the runner, its reporters) is the
@@ -23,12 +24,14 @@ foreach(source IN LISTS GFX_UNIT_TEST_SOURCES)
     get_filename_component(name "${source}" NAME_WE)
     string(REGEX REPLACE "_test$" "" name "${name}")
     set(target test-${name})
-    if(EXISTS "${GFX_LABS_ROOT}/${name}" AND NOT TARGET solution-${name}-lib)
+    # tests/<lab>_test.cpp and tests/<lab>_<topic>_test.cpp test that lab.
+    string(REGEX REPLACE "_.*$" "" lab "${name}")
+    if(EXISTS "${GFX_LABS_ROOT}/${lab}" AND NOT TARGET solution-${lab}-lib)
         continue()  # a student release: the lab's tests need its solution
     endif()
     add_executable(${target} "${source}" $<TARGET_OBJECTS:gfx_catch_main>)
     target_link_libraries(${target} PRIVATE gfx::framework Catch2::Catch2 nlohmann_json::nlohmann_json)
-    foreach(optional gfx::headless gfx_grader_lib solution-${name}-lib)
+    foreach(optional gfx::headless gfx_grader_lib solution-${lab}-lib)
         if(TARGET ${optional})
             target_link_libraries(${target} PRIVATE ${optional})
         endif()

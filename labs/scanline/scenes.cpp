@@ -14,6 +14,15 @@ namespace {
 
 using gfx::RenderRequest;
 
+std::function<void(const Triangle&)>& triangle_observer() {
+    static std::function<void(const Triangle&)> observer;
+    return observer;
+}
+
+void observed(const Triangle& t) {
+    if (triangle_observer()) triangle_observer()(t);
+}
+
 constexpr glm::vec3 background{0.1f, 0.1f, 0.12f};
 constexpr glm::vec3 black{0.0f, 0.0f, 0.0f};
 // What each triangle adds in the additive stress scenes: 128 of 255, so a pixel
@@ -65,7 +74,10 @@ Triangle fit(Triangle t, const RenderRequest& req) {
 gfx::Frame draw_all(const RenderRequest& req, const std::vector<Triangle>& tris, glm::vec3 bg,
                     Canvas::Mode mode) {
     Canvas canvas(req.width, req.height, bg, mode);
-    for (const Triangle& t : tris) draw_triangle(canvas, t);
+    for (const Triangle& t : tris) {
+        observed(t);
+        draw_triangle(canvas, t);
+    }
     return canvas.take_image();
 }
 
@@ -77,6 +89,7 @@ gfx::Frame render_flat_bottom(const RenderRequest& req) {
     Triangle t = fit({apex, left, right}, req);
     if (clockwise(req)) std::swap(t.b, t.c);
     Canvas canvas(req.width, req.height, background);
+    observed(t);
     fill_flat_bottom(canvas, t.a, t.b, t.c);
     return canvas.take_image();
 }
@@ -96,7 +109,10 @@ gfx::Frame render_flat_bottom_ties(const RenderRequest& req) {
         {vtx(52, 46, c), vtx(46, 40, c), vtx(58, 40, c)},
     };
     Canvas canvas(req.width, req.height, black, Canvas::Mode::add);
-    for (const Triangle& t : tris) fill_flat_bottom(canvas, t.a, t.b, t.c);
+    for (const Triangle& t : tris) {
+        observed(t);
+        fill_flat_bottom(canvas, t.a, t.b, t.c);
+    }
     return canvas.take_image();
 }
 
@@ -247,6 +263,10 @@ gfx::Frame render_random(const RenderRequest& req) {
 }
 
 }  // namespace
+
+void observe_triangles(std::function<void(const Triangle&)> observer) {
+    triangle_observer() = std::move(observer);
+}
 
 Triangle worked_example(int scale, int origin) {
     const double s = scale, o = origin;

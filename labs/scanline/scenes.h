@@ -4,6 +4,7 @@
 #include <gfx/scene.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,12 @@ namespace scanline {
 
 // Every scene of the lab, in the order --list shows them.
 std::vector<gfx::Scene> make_scenes();
+
+// While set, every triangle a scene draws is also passed to `observer`, in
+// drawing order (an empty function: none). For the test that compares the
+// solution's rasterizer with the framework's on every case's triangles
+// (tests/scanline_agreement_test.cpp); single-threaded use only.
+void observe_triangles(std::function<void(const Triangle&)> observer);
 
 // The worked example: (0,0) red, (4,0) blue, (2,2) green, scaled by `scale`
 // and moved by `origin`; its colour at (2,1) * scale + origin is exactly
