@@ -275,6 +275,15 @@ TEST_CASE("pipeline: the bunny", "[pipeline]") {
     CHECK(m.triangle_count() == 3674);
     CHECK(gfx::mesh_problem(m).empty());
     CHECK(gfx::bounds(m).extent().y == Approx(1.0f));
+    // Counter-clockwise from outside (so back-face culling keeps the outside):
+    // a positive signed volume, though the scan is open at the bottom.
+    double volume = 0.0;
+    for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+        const glm::dvec3 a(m.positions[m.indices[3 * t]]), b(m.positions[m.indices[3 * t + 1]]),
+            c(m.positions[m.indices[3 * t + 2]]);
+        volume += glm::dot(a, glm::cross(b, c)) / 6.0;
+    }
+    CHECK(volume > 0.0);
 }
 
 TEST_CASE("pipeline: every scene renders without NaN in every mode", "[pipeline]") {
