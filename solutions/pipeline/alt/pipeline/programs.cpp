@@ -2,9 +2,10 @@
    programs, written in other (equally correct) float orders than the
    reference solution: glm::normalize, pow as exp2(p log2 x), the lights
    summed last to first, the diffuse product grouped differently, the sphere
-   map through an inverse square root. tests/pipeline.cmake grades it against
-   the solution: its measured error is what the lab.toml gates must allow
-   (lab.toml says so at each gate). Not a solution students see.
+   map through an inverse square root. Graded against the reference
+   solution (`gfx-grade grade solutions/pipeline/alt --lab pipeline`), its
+   measured error is what the lab.toml gates must allow (lab.toml says so at
+   each gate). Under solutions/, so that a student release leaves it out.
 
    Original header of the reference solution follows.
 
