@@ -2,7 +2,7 @@
 # files programs.cpp and filtering.cpp (listed in lab.toml's student_files).
 # The OpenGL comparison needs the framework's headless context (gfx::headless); without it
 # opengl_none.cpp says so at run time and everything else builds.
-set(_pipeline_sources pipeline.cpp texture.cpp textures.cpp scenes.cpp)
+set(_pipeline_sources pipeline.cpp texture.cpp textures.cpp scenes.cpp sweep.cpp)
 set(_pipeline_libs "")
 if(TARGET gfx::headless)
     list(APPEND _pipeline_sources opengl.cpp)

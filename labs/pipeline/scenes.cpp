@@ -402,31 +402,35 @@ SceneSetup build_scene(const std::string& name, const gfx::Params& params, int w
     return s;
 }
 
-gfx::ImageRgba8 render_software(const SceneSetup& s, int width, int height, PipelineStats* stats) {
-    FrameBuffer fb(width, height);
-    fb.clear(s.background);
-    std::unique_ptr<VertexProcessor> vp = make_vertex_program(s.shading.vertex_program);
-    std::unique_ptr<FragmentProcessor> fp = make_fragment_program(s.shading.fragment_program);
-    if (!vp || !fp) throw std::logic_error("programs.cpp: make_*_program lacks " + s.shading.name + "'s programs");
-    std::vector<std::unique_ptr<Texture>> textures;
-    for (const gfx::ImageRgba8& img : s.textures) textures.push_back(std::make_unique<Texture>(img, s.filter));
-    std::unique_ptr<Texture> environment, normal_map;
-    if (!s.environment.empty()) environment = std::make_unique<Texture>(s.environment, Texture::Filter::bilinear);
-    if (!s.normal_map.empty()) normal_map = std::make_unique<Texture>(s.normal_map, Texture::Filter::bilinear);
+SoftwareRenderer::SoftwareRenderer(const SceneSetup& s, int width, int height)
+    : setup_(s), width_(width), height_(height), framebuffer_(width, height),
+      vp_(make_vertex_program(s.shading.vertex_program)),
+      fp_(make_fragment_program(s.shading.fragment_program)) {
+    if (!vp_ || !fp_)
+        throw std::logic_error("programs.cpp: make_*_program lacks " + s.shading.name + "'s programs");
+    for (const gfx::ImageRgba8& img : s.textures) textures_.push_back(std::make_unique<Texture>(img, s.filter));
+    if (!s.environment.empty())
+        environment_ = std::make_unique<Texture>(s.environment, Texture::Filter::bilinear);
+    if (!s.normal_map.empty())
+        normal_map_ = std::make_unique<Texture>(s.normal_map, Texture::Filter::bilinear);
+}
 
-    Pipeline p(fb);
-    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+const gfx::ImageRgba8& SoftwareRenderer::draw() {
+    const SceneSetup& s = setup_;
+    framebuffer_.clear(s.background);
+    Pipeline p(framebuffer_);
+    const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
     p.set_projection(s.camera.projection(aspect));
     p.set_lights(s.lights);
     p.set_material(s.ambient, s.specular_color, s.specular_exponent);
     p.set_cull_back_faces(s.cull_back_faces);
-    p.set_programs(*vp, *fp, s.shading.vertex_program.c_str(), s.shading.fragment_program.c_str());
+    p.set_programs(*vp_, *fp_, s.shading.vertex_program.c_str(), s.shading.fragment_program.c_str());
     const glm::mat4 view = s.camera.view();
     for (const DrawItem& item : s.items) {
         const gfx::Mesh& m = item.mesh;
         p.set_modelview(view * item.model);
-        p.set_textures(item.texture >= 0 ? textures[static_cast<std::size_t>(item.texture)].get() : nullptr,
-                       environment.get(), normal_map.get());
+        p.set_textures(item.texture >= 0 ? textures_[static_cast<std::size_t>(item.texture)].get() : nullptr,
+                       environment_.get(), normal_map_.get());
         VertexInput in;
         p.begin(Primitive::triangles);
         for (const std::uint32_t i : m.indices) {
@@ -439,8 +443,15 @@ gfx::ImageRgba8 render_software(const SceneSetup& s, int width, int height, Pipe
         }
         p.end();
     }
-    if (stats) *stats = p.stats();
-    return fb.image();
+    stats_ = p.stats();
+    return framebuffer_.image();
+}
+
+gfx::ImageRgba8 render_software(const SceneSetup& s, int width, int height, PipelineStats* stats) {
+    SoftwareRenderer r(s, width, height);
+    gfx::ImageRgba8 image = r.draw();
+    if (stats) *stats = r.stats();
+    return image;
 }
 
 // ---- the registry ---------------------------------------------------------------

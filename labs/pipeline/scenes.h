@@ -59,7 +59,29 @@ struct SceneSetup {
 SceneSetup build_scene(const std::string& name, const gfx::Params& params, int width, int height,
                        const std::optional<gfx::Camera>& camera = std::nullopt);
 
-// Draws a setup through the software pipeline; `stats` gets the counts.
+// A setup ready to draw through the software pipeline many times (the
+// frame buffer, textures and programs made once): draw() clears and draws
+// one frame. The benchmark's frame, and render_software's.
+class SoftwareRenderer {
+  public:
+    SoftwareRenderer(const SceneSetup& setup, int width, int height);
+    const gfx::ImageRgba8& draw();
+    const PipelineStats& stats() const { return stats_; }
+
+  private:
+    const SceneSetup& setup_;
+    int width_;
+    int height_;
+    FrameBuffer framebuffer_;
+    std::unique_ptr<VertexProcessor> vp_;
+    std::unique_ptr<FragmentProcessor> fp_;
+    std::vector<std::unique_ptr<Texture>> textures_;
+    std::unique_ptr<Texture> environment_;
+    std::unique_ptr<Texture> normal_map_;
+    PipelineStats stats_;
+};
+
+// Draws a setup through the software pipeline once; `stats` gets the counts.
 gfx::ImageRgba8 render_software(const SceneSetup& setup, int width, int height,
                                 PipelineStats* stats = nullptr);
 

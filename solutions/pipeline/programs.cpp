@@ -27,7 +27,7 @@ namespace {
 glm::vec3 unit_or_zero(const glm::vec3& v) {
     const float len2 = glm::dot(v, v);
     if (!(len2 > 0.0f) || !std::isfinite(len2)) return glm::vec3(0.0f);
-    return v / std::sqrt(len2);
+    return v * (1.0f / std::sqrt(len2));  // one division, not three
 }
 
 }  // namespace
