@@ -1,19 +1,36 @@
 # gfx-grade: build, run, compare, score, report (DESIGN.md, "The grader").
+#
+# One static library per folder, each linking only what it uses, so that the
+# link lines state the layers (an arrow: "may use"):
+#
+#   cli       the subcommands and main()   -> pipeline, report, metrics, sandbox
+#   pipeline  grading one submission       -> sandbox, report, metrics
+#   report    results and their formats    -> metrics (what a comparison measured)
+#   sandbox   running processes            -> the framework only
+#   metrics   the image comparison         -> the framework only
+#
+# Headers are included from here ("report/report.h"). A link check per
+# library (<library>_link_check below) makes the arrows binding: each
+# library's objects, every one of them, must link with its own dependencies
+# alone, so that a call into a layer it does not link fails the build.
 pkg_check_modules(CRYPTO REQUIRED IMPORTED_TARGET libcrypto)  # libssl-dev
-add_subdirectory(metrics)  # gfx_metrics: the image comparison, a library of its own
-file(GLOB GFX_GRADER_LIB_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-list(FILTER GFX_GRADER_LIB_SOURCES EXCLUDE REGEX "/main\\.cpp$")
-add_library(gfx_grader_lib STATIC ${GFX_GRADER_LIB_SOURCES})
-target_include_directories(gfx_grader_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
-target_link_libraries(gfx_grader_lib PUBLIC gfx_metrics gfx::framework nlohmann_json::nlohmann_json fmt::fmt
-                                     tomlplusplus::tomlplusplus Threads::Threads
-                                     PRIVATE PkgConfig::STB PkgConfig::CRYPTO)
-target_compile_definitions(gfx_grader_lib PUBLIC GFX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gfx_target_warnings(gfx_grader_lib)
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp")
-    add_executable(gfx-grade src/main.cpp)
-    target_link_libraries(gfx-grade PRIVATE gfx_grader_lib CLI11::CLI11)
-    gfx_target_warnings(gfx-grade)
-    set_target_properties(gfx-grade PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-endif()
+add_subdirectory(metrics)  # gfx_metrics: the image comparison
+add_subdirectory(report)   # gfx_grader_report
+add_subdirectory(sandbox)  # gfx_grader_sandbox
+add_subdirectory(pipeline) # gfx_grader_pipeline
+add_subdirectory(cli)      # gfx_grader_cli and gfx-grade
+
+# Everything but main(), for the unit tests and bench/diff.
+add_library(gfx_grader_lib INTERFACE)
+target_link_libraries(gfx_grader_lib INTERFACE gfx_grader_cli gfx_grader_pipeline gfx_grader_sandbox
+                                               gfx_grader_report gfx_metrics)
+
+# A static library never fails on a symbol it lacks; an executable that takes
+# all of its objects (--whole-archive) and only its declared dependencies does.
+foreach(library IN ITEMS gfx_metrics gfx_grader_report gfx_grader_sandbox gfx_grader_pipeline
+                         gfx_grader_cli)
+    add_executable(${library}_link_check link_check_main.cpp)
+    target_link_libraries(${library}_link_check PRIVATE
+                          "$<LINK_LIBRARY:WHOLE_ARCHIVE,${library}>")
+endforeach()

@@ -15,7 +15,7 @@
 #include <tuple>
 
 #include "metrics/convolve.h"
-#include "diff_command.h"
+#include "cli/diff_command.h"
 #include "metrics/flip.h"
 #include "metrics/ssim.h"
 

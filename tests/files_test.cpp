@@ -2,7 +2,7 @@
 // written whole even with several writers at once, every failure names the
 // file and leaves no temporary, and write_text_if_changed leaves a file that
 // already holds the text alone (ninja's incremental builds depend on that).
-#include "files.h"
+#include "report/files.h"
 
 #include <gfx/error.h>
 #include <gfx/image.h>

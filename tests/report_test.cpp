@@ -1,8 +1,8 @@
-// The grader's reports (grader/src/report.h, progress.h): exact content for
+// The grader's reports (grader/report/report.h, progress.h): exact content for
 // synthetic results, escapes of hostile strings, the JSON round trip, the
 // JUnit XML against tests/report/junit.xsd, Gradescope's key set, and the
 // HTML page rendered in headless Chromium.
-#include "report.h"
+#include "report/report.h"
 
 #include <gfx/image.h>
 
@@ -20,7 +20,7 @@
 #include <sstream>
 #include <thread>
 
-#include "progress.h"
+#include "report/progress.h"
 
 namespace fs = std::filesystem;
 using namespace gfx::grade;

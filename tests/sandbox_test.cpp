@@ -4,7 +4,7 @@
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
-#include <sandbox.h>
+#include "sandbox/sandbox.h"
 #include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "diff_command.h"
+#include "cli/diff_command.h"
 
 int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <map>
 
-#include "report.h"
-#include "report_internal.h"
+#include "report/report.h"
+#include "report/report_internal.h"
 
 namespace gfx::grade {
 

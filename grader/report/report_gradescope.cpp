@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "report.h"
-#include "report_internal.h"
+#include "report/report.h"
+#include "report/report_internal.h"
 
 namespace gfx::grade {
 

@@ -1,4 +1,4 @@
-#include "hash.h"
+#include "pipeline/hash.h"
 
 #include <gfx/error.h>
 

@@ -1,4 +1,4 @@
-#include "files.h"
+#include "report/files.h"
 
 #include <gfx/error.h>
 #include <gfx/image.h>

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "result.h"
+#include "report/result.h"
 
 namespace gfx::grade::detail {
 

@@ -1,4 +1,4 @@
-#include "commands.h"
+#include "cli/commands.h"
 
 #include <gfx/error.h>
 #include <gfx/image.h>
@@ -18,11 +18,11 @@
 #include <thread>
 #include <unistd.h>
 
-#include "hash.h"
-#include "process.h"
-#include "progress.h"
-#include "report.h"
-#include "sandbox.h"
+#include "pipeline/hash.h"
+#include "sandbox/process.h"
+#include "report/progress.h"
+#include "report/report.h"
+#include "sandbox/sandbox.h"
 
 namespace gfx::grade {
 namespace fs = std::filesystem;

@@ -11,7 +11,7 @@
 #include <gfx/image.h>
 #include <gfx/manifest.h>
 
-#include "result.h"
+#include "report/result.h"
 
 namespace gfx::grade {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "grade.h"
+#include "pipeline/grade.h"
 
 namespace gfx::grade {
 

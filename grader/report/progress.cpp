@@ -1,4 +1,4 @@
-#include "progress.h"
+#include "report/progress.h"
 
 #include <fmt/format.h>
 #include <sys/ioctl.h>
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "report_internal.h"
+#include "report/report_internal.h"
 
 namespace gfx::grade {
 

@@ -1,5 +1,5 @@
-#include "diff_command.h"
-#include "report.h"
+#include "cli/diff_command.h"
+#include "report/report.h"
 
 #include <fmt/format.h>
 #include <gfx/error.h>

@@ -13,7 +13,7 @@
 // bwrap reports a command killed by signal N as exit code 128+N (it cannot do
 // better, being an ordinary parent), so in that mode such codes are read back
 // as signals; a student program that calls exit(139) is reported as SIGSEGV.
-#include "sandbox.h"
+#include "sandbox/sandbox.h"
 
 #include <gfx/image.h>
 

@@ -9,8 +9,8 @@
 #include <map>
 #include <sstream>
 
-#include "report.h"
-#include "report_internal.h"
+#include "report/report.h"
+#include "report/report_internal.h"
 
 namespace gfx::grade {
 

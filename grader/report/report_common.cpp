@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "report_internal.h"
+#include "report/report_internal.h"
 
 namespace gfx::grade::detail {
 

@@ -1,8 +1,8 @@
 // Text repairs and escapes shared by every report.
 #include <cstdint>
 
-#include "report.h"
-#include "report_internal.h"
+#include "report/report.h"
+#include "report/report_internal.h"
 
 namespace gfx::grade {
 

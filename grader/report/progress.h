@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "result.h"
+#include "report/result.h"
 
 namespace gfx::grade {
 

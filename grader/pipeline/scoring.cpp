@@ -11,8 +11,8 @@
 #include <cmath>
 
 #include "metrics/compare.h"
-#include "grade.h"
-#include "report.h"
+#include "pipeline/grade.h"
+#include "report/report.h"
 
 namespace gfx::grade {
 namespace fs = std::filesystem;

@@ -12,10 +12,10 @@
 #include <sstream>
 
 #include "metrics/compare.h"
-#include "files.h"
-#include "grade.h"
-#include "hash.h"
-#include "sandbox.h"
+#include "report/files.h"
+#include "pipeline/grade.h"
+#include "pipeline/hash.h"
+#include "sandbox/sandbox.h"
 
 namespace gfx::grade {
 namespace fs = std::filesystem;

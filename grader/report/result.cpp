@@ -1,4 +1,4 @@
-#include "result.h"
+#include "report/result.h"
 
 namespace gfx::grade {
 

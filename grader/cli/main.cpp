@@ -16,8 +16,8 @@
 
 #include <iostream>
 
-#include "commands.h"
-#include "diff_command.h"
+#include "cli/commands.h"
+#include "cli/diff_command.h"
 
 int main(int argc, char** argv) {
     namespace g = gfx::grade;

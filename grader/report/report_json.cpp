@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "report.h"
+#include "report/report.h"
 
 namespace gfx::grade {
 

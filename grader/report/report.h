@@ -27,8 +27,8 @@
 #include <string_view>
 #include <vector>
 
-#include "files.h"  // write_file_atomic, which every report is written with
-#include "result.h"
+#include "report/files.h"  // write_file_atomic, which every report is written with
+#include "report/result.h"
 
 namespace gfx::grade {
 

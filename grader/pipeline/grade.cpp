@@ -1,4 +1,4 @@
-#include "grade.h"
+#include "pipeline/grade.h"
 
 #include <gfx/error.h>
 #include <gfx/image.h>
@@ -14,10 +14,10 @@
 #include <set>
 #include <thread>
 
-#include "files.h"
-#include "hash.h"
-#include "process.h"
-#include "sandbox.h"
+#include "report/files.h"
+#include "pipeline/hash.h"
+#include "sandbox/process.h"
+#include "sandbox/sandbox.h"
 
 namespace gfx::grade {
 namespace fs = std::filesystem;
