@@ -45,8 +45,10 @@ inline constexpr float log_average_delta = 1e-6f;
 // hdr.reinhard: the photographic operator (Reinhard et al. 2002, equations
 // 2 and 4): L = key / L_avg * L_w, L_d = L (1 + L / L_white^2) / (1 + L),
 // each colour scaled by L_d / L_w. white = +inf gives L_d = L / (1 + L).
-// Returns linear display values (not clamped).
-ImageRgbF reinhard(const ImageRgbF& radiance, float key, float white, float log_average);
+// Returns linear display values (not clamped). Takes the image by value:
+// pass std::move(image) where it is not needed after, and the work happens
+// in place, with no second frame-sized buffer (bench/hdr).
+ImageRgbF reinhard(ImageRgbF radiance, float key, float white, float log_average);
 
 // hdr.auto_exposure: one frame of adaptation of the eye's log-average
 // luminance toward the scene's, in log space: with k = 1 - exp(-dt / tau),
@@ -63,14 +65,14 @@ ImageRgbF bright_pass(const ImageRgbF& radiance, float threshold);
 // hdr.glow: radiance + strength * upsample(blur(downsample(bright_pass))),
 // downsampled by `scale` (1, 2, 4 or 8) with the given box filter, blurred
 // with sigma / scale, upsampled bilinearly back (the given functions below).
-ImageRgbF add_glow(const ImageRgbF& radiance, float threshold, float sigma, float strength,
-                   int scale);
+// By value, like reinhard: the glow is added in place.
+ImageRgbF add_glow(ImageRgbF radiance, float threshold, float sigma, float strength, int scale);
 
 // hdr.vignette: natural vignetting, the cos^4 law: each pixel times
 // cos^4(theta) = 1 / (1 + (d / f)^2)^2, d its distance from the image centre
 // ((w - 1) / 2, (h - 1) / 2) in pixels, f = (h / 2) / tan(fov / 2) the focal
 // length in pixels for vertical field of view fov (radians). fov <= 0: none.
-ImageRgbF vignette(const ImageRgbF& radiance, float fov);
+ImageRgbF vignette(ImageRgbF radiance, float fov);  // in place, like reinhard
 
 // ---- lighting.cpp: Fresnel reflection and diffuse irradiance ----------------
 // Environment maps are equirectangular (given.h: directions, solid angles,

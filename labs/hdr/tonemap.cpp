@@ -72,7 +72,7 @@ float log_average_luminance(const ImageRgbF& radiance) {
     return 1.0f;
 }
 
-ImageRgbF reinhard(const ImageRgbF& radiance, float key, float white, float log_average) {
+ImageRgbF reinhard(ImageRgbF radiance, float key, float white, float log_average) {
     // TODO hdr.reinhard: the photographic operator, per pixel with L_w its luminance:
     //     L   = (key / log_average) L_w                       (equation 2)
     //     L_d = L (1 + L / white^2) / (1 + L)                 (equation 4)
@@ -82,7 +82,8 @@ ImageRgbF reinhard(const ImageRgbF& radiance, float key, float white, float log_
     //  - L_w <= 0, key <= 0 or log_average <= 0: the pixel is black (0, 0, 0);
     //    never divide by 0.
     // Returns linear display values, not clamped (the given code clamps and
-    // encodes to sRGB). Stub: the radiance unchanged.
+    // encodes to sRGB). `radiance` is your own copy: change its pixels and
+    // return it. Stub: the radiance unchanged.
     GFX_TODO("hdr.reinhard");
     (void)key;
     (void)white;
@@ -126,8 +127,7 @@ ImageRgbF bright_pass(const ImageRgbF& radiance, float threshold) {
     return ImageRgbF(radiance.width(), radiance.height());
 }
 
-ImageRgbF add_glow(const ImageRgbF& radiance, float threshold, float sigma, float strength,
-                   int scale) {
+ImageRgbF add_glow(ImageRgbF radiance, float threshold, float sigma, float strength, int scale) {
     // TODO hdr.glow: the glow of the bright parts, added back:
     //     bright  = bright_pass(radiance, threshold)
     //     small   = downsample_box(bright, scale)            (given.h)
@@ -144,7 +144,7 @@ ImageRgbF add_glow(const ImageRgbF& radiance, float threshold, float sigma, floa
     return radiance;
 }
 
-ImageRgbF vignette(const ImageRgbF& radiance, float fov) {
+ImageRgbF vignette(ImageRgbF radiance, float fov) {
     // TODO hdr.vignette: natural vignetting (the cos^4 law). With the image
     // centre (cx, cy) = ((w - 1) / 2, (h - 1) / 2), d^2 = (x - cx)^2 + (y - cy)^2
     // in pixels, and the focal length f = (h / 2) / tan(fov / 2) in pixels:

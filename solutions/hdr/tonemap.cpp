@@ -25,7 +25,9 @@
       angle off axis.
 */
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -67,34 +69,60 @@ ImageRgbF expose(const ImageRgbF& radiance, float t, const Response& f) {
     return out;
 }
 
-float log_average_luminance(const ImageRgbF& radiance) {
-    if (radiance.empty()) return 0.0f;
-    // In double: a sum of millions of logs loses digits in float.
-    double sum = 0.0;
-    for (const RgbF& p : radiance.pixels())
-        sum += std::log(static_cast<double>(log_average_delta) + std::max(0.0f, luminance(p)));
-    return static_cast<float>(std::exp(sum / static_cast<double>(radiance.pixels().size())));
+namespace {
+
+// Natural log of a positive, normal float, by table: x = 2^e (1 + u), u in
+// [0, 1), and log(1 + u) interpolated linearly between 1024 exact samples.
+// The interpolation error is below 1.2e-7 (h^2 / 8 max |f''|, h = 1/1024),
+// under a float's own rounding; the log-average of a frame then costs a few
+// cycles a pixel instead of a library call (bench/hdr: the frame is bound by
+// memory, not by logs).
+double fast_log(float x) {
+    static const std::vector<double> table = [] {
+        std::vector<double> t(1025);
+        for (std::size_t i = 0; i <= 1024; ++i) t[i] = std::log1p(static_cast<double>(i) / 1024.0);
+        return t;
+    }();
+    const auto bits = std::bit_cast<std::uint32_t>(x);
+    const int e = static_cast<int>(bits >> 23) - 127;
+    const std::uint32_t mantissa = bits & 0x7fffffu;
+    const std::uint32_t i = mantissa >> 13;                                  // top 10 bits
+    const double t = static_cast<double>(mantissa & 0x1fffu) * (1.0 / 8192.0);  // the rest
+    return e * 0.69314718055994530942 + table[i] + t * (table[i + 1] - table[i]);
 }
 
-ImageRgbF reinhard(const ImageRgbF& radiance, float key, float white, float log_average) {
-    ImageRgbF out(radiance.width(), radiance.height());
+}  // namespace
+
+float log_average_luminance(const ImageRgbF& radiance) {
+    if (radiance.empty()) return 0.0f;
+    // Summed in double (a sum of millions of logs loses digits in float),
+    // in four partial sums so that the additions do not wait on each other.
+    const std::vector<RgbF>& px = radiance.pixels();
+    double sum[4] = {0, 0, 0, 0};
+    std::size_t i = 0;
+    for (; i + 4 <= px.size(); i += 4)
+        for (std::size_t k = 0; k < 4; ++k)
+            sum[k] += fast_log(log_average_delta + std::max(0.0f, luminance(px[i + k])));
+    for (; i < px.size(); ++i) sum[0] += fast_log(log_average_delta + std::max(0.0f, luminance(px[i])));
+    const double mean = (sum[0] + sum[1] + sum[2] + sum[3]) / static_cast<double>(px.size());
+    return static_cast<float>(std::exp(mean));
+}
+
+ImageRgbF reinhard(ImageRgbF radiance, float key, float white, float log_average) {
     // key / L_avg; L_avg >= delta > 0 for any image the given code passes.
-    const float scale = log_average > 0.0f ? key / log_average : 0.0f;
+    const float scale = log_average > 0.0f && key > 0.0f ? key / log_average : 0.0f;
     // 1 / L_white^2: 0 for an infinite white point (the simple operator).
     const float inv_white2 = std::isfinite(white) && white > 0.0f ? 1.0f / (white * white) : 0.0f;
-    for (std::size_t i = 0; i < radiance.pixels().size(); ++i) {
-        const RgbF& c = radiance.pixels()[i];
+    // In place: `radiance` is this function's own copy (or the caller's, moved in).
+    for (RgbF& c : radiance.pixels()) {
         const float lw = luminance(c);
-        if (!(lw > 0.0f) || !(scale > 0.0f)) {
-            out.pixels()[i] = RgbF(0.0f);
-            continue;
-        }
         const float l = scale * lw;
-        const float ld = l * (1.0f + l * inv_white2) / (1.0f + l);
-        // Colour ratios kept: every channel scaled by L_d / L_w.
-        out.pixels()[i] = c * (ld / lw);
+        // L_d / L_w = scale (1 + L / L_white^2) / (1 + L): one division, none by L_w.
+        const float ratio = scale * (1.0f + l * inv_white2) / (1.0f + l);
+        // Colour ratios kept: every channel scaled by L_d / L_w; black stays black.
+        c = lw > 0.0f ? c * ratio : RgbF(0.0f);
     }
-    return out;
+    return radiance;
 }
 
 float adapt_luminance(float adapted, float target, float dt, float tau) {
@@ -152,33 +180,77 @@ ImageRgbF bright_pass(const ImageRgbF& radiance, float threshold) {
     return out;
 }
 
-ImageRgbF add_glow(const ImageRgbF& radiance, float threshold, float sigma, float strength,
-                   int scale) {
+ImageRgbF add_glow(ImageRgbF radiance, float threshold, float sigma, float strength, int scale) {
     // The bright part is never clamped: a pixel at 1e5 glows 1e5 times more
-    // than one just over the threshold.
-    const ImageRgbF small = downsample_box(bright_pass(radiance, threshold), scale);
+    // than one just over the threshold. Two passes over the full image, not
+    // five: the bright pass is fused into the box downsampling, the bilinear
+    // upsampling into the final sum. Each computes what downsample_box and
+    // upsample_bilinear (given.cpp) would, in the same order.
+    const int w = radiance.width(), h = radiance.height();
+    if (scale <= 1) {
+        const ImageRgbF glow = gaussian_blur(bright_pass(radiance, threshold), sigma);
+        for (std::size_t i = 0; i < radiance.pixels().size(); ++i)
+            radiance.pixels()[i] += strength * glow.pixels()[i];
+        return radiance;
+    }
+    const int sw = (w + scale - 1) / scale, sh = (h + scale - 1) / scale;
+    ImageRgbF small(sw, sh);
+    for (int sy = 0; sy < sh; ++sy) {
+        RgbF* acc = &small.at(0, sy);  // starts at 0; summed row by row, as downsample_box does
+        const int y0 = sy * scale, y1 = std::min(h, y0 + scale);
+        for (int y = y0; y < y1; ++y) {
+            const RgbF* row = &radiance.at(0, y);
+            for (int sx = 0, x = 0; sx < sw; ++sx)  // block by block: no division per pixel
+                for (const int x1 = std::min(w, x + scale); x < x1; ++x)
+                    acc[sx] += glm::max(row[x] - threshold, RgbF(0.0f));
+        }
+        for (int sx = 0; sx < sw; ++sx) {
+            const int count = (std::min(w, (sx + 1) * scale) - sx * scale) * (y1 - y0);
+            acc[sx] = acc[sx] / static_cast<float>(count);
+        }
+    }
     const ImageRgbF blurred = gaussian_blur(small, sigma / static_cast<float>(scale));
-    const ImageRgbF glow = upsample_bilinear(blurred, radiance.width(), radiance.height(), scale);
-    ImageRgbF out(radiance.width(), radiance.height());
-    for (std::size_t i = 0; i < out.pixels().size(); ++i)
-        out.pixels()[i] = radiance.pixels()[i] + strength * glow.pixels()[i];
-    return out;
+
+    const float inv = 1.0f / static_cast<float>(scale);
+    std::vector<int> xa(static_cast<std::size_t>(w)), xb(xa.size());
+    std::vector<float> xt(xa.size());
+    for (int x = 0; x < w; ++x) {
+        const float sx = std::clamp((static_cast<float>(x) + 0.5f) * inv - 0.5f, 0.0f, static_cast<float>(sw - 1));
+        const int a = static_cast<int>(sx);
+        xa[static_cast<std::size_t>(x)] = a;
+        xb[static_cast<std::size_t>(x)] = std::min(a + 1, sw - 1);
+        xt[static_cast<std::size_t>(x)] = sx - static_cast<float>(a);
+    }
+    for (int y = 0; y < h; ++y) {
+        const float sy = std::clamp((static_cast<float>(y) + 0.5f) * inv - 0.5f, 0.0f, static_cast<float>(sh - 1));
+        const int ya = static_cast<int>(sy), yb = std::min(ya + 1, sh - 1);
+        const float ty = sy - static_cast<float>(ya);
+        const RgbF* ra = &blurred.at(0, ya);
+        const RgbF* rb = &blurred.at(0, yb);
+        RgbF* o = &radiance.at(0, y);  // in place
+        for (int x = 0; x < w; ++x) {
+            const std::size_t i = static_cast<std::size_t>(x);
+            const RgbF top = ra[xa[i]] + xt[i] * (ra[xb[i]] - ra[xa[i]]);
+            const RgbF bottom = rb[xa[i]] + xt[i] * (rb[xb[i]] - rb[xa[i]]);
+            o[x] += strength * (top + ty * (bottom - top));
+        }
+    }
+    return radiance;
 }
 
-ImageRgbF vignette(const ImageRgbF& radiance, float fov) {
+ImageRgbF vignette(ImageRgbF radiance, float fov) {
     if (!(fov > 0.0f)) return radiance;
     const int w = radiance.width(), h = radiance.height();
     const double f = (h / 2.0) / std::tan(fov / 2.0);
     const double cx = (w - 1) / 2.0, cy = (h - 1) / 2.0;
-    ImageRgbF out(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const double d2 = ((x - cx) * (x - cx) + (y - cy) * (y - cy)) / (f * f);
             // cos^4(theta) with tan(theta) = d / f.
             const double c4 = 1.0 / ((1.0 + d2) * (1.0 + d2));
-            out.at(x, y) = radiance.at(x, y) * static_cast<float>(c4);
+            radiance.at(x, y) *= static_cast<float>(c4);
         }
-    return out;
+    return radiance;
 }
 
 }  // namespace hdr
