@@ -50,6 +50,12 @@ foreach(_dir IN LISTS _gfx_lab_dirs)
         add_subdirectory("${_dir}" "${CMAKE_BINARY_DIR}/labs/${_lab}")
     endif()
 endforeach()
+# The image metrics (gfx_metrics) stand on the framework alone: the grader
+# links them, and their tests build without the grader (the clang and scalar
+# CI legs configure with GFX_BUILD_GRADER=OFF).
+if((GFX_BUILD_GRADER OR GFX_BUILD_TESTS) AND EXISTS "${CMAKE_SOURCE_DIR}/grader/metrics/CMakeLists.txt")
+    add_subdirectory(grader/metrics)
+endif()
 if(GFX_BUILD_GRADER AND EXISTS "${CMAKE_SOURCE_DIR}/grader/CMakeLists.txt")
     add_subdirectory(grader)
 endif()

@@ -15,7 +15,8 @@
 # alone, so that a call into a layer it does not link fails the build.
 pkg_check_modules(CRYPTO REQUIRED IMPORTED_TARGET libcrypto)  # libssl-dev
 
-add_subdirectory(metrics)  # gfx_metrics: the image comparison
+# gfx_metrics, the image comparison (metrics/), comes from the root CMakeLists.txt:
+# the tests build it without the grader too.
 add_subdirectory(report)   # gfx_grader_report
 add_subdirectory(sandbox)  # gfx_grader_sandbox
 add_subdirectory(pipeline) # gfx_grader_pipeline

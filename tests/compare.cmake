@@ -13,3 +13,22 @@ if(GFX_COMPARE_PYTHON)
                      $<TARGET_FILE:gfx-diff> "${CMAKE_CURRENT_BINARY_DIR}/compare_work")
     set_tests_properties(compare.skimage PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
+
+# The unit test of the metrics (compare_test.cpp) tests the diff command too
+# where the grader is built.
+if(TARGET test-compare AND TARGET gfx_grader_lib)
+    target_compile_definitions(test-compare PRIVATE GFX_HAVE_GRADER=1)
+endif()
+
+# `gfx-grade diff` at 300 pixels per degree: FLIP's filters then have more
+# than 32 taps a side, kept on the heap as 64-byte vectors, whose alignment
+# once crashed the AVX-512 code (from --ppd 230 up). Two different real
+# references; exit 0 (within the tolerance of 255 steps), FLIP computed.
+if(TARGET gfx-grade)
+    set(_ref "${CMAKE_SOURCE_DIR}/assets/reference/scanline")
+    add_test(NAME compare.diff_ppd300
+             COMMAND bash -c "set -o pipefail; \"$0\" diff \"$1\" \"$2\" --ppd 300 --tolerance 255 | grep -F '(300.0 ppd)'"
+                     $<TARGET_FILE:gfx-grade> "${_ref}/scanline.arbitrary.ccw.png"
+                     "${_ref}/scanline.arbitrary.mirror.png")
+    set_tests_properties(compare.diff_ppd300 PROPERTIES TIMEOUT 60)
+endif()

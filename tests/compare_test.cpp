@@ -1,5 +1,6 @@
-// The grader's image comparison (grader/metrics/compare.h, flip.h, ssim.h,
-// diff_command.h): known answers, and the properties the FLIP paper states.
+// The grader's image comparison (grader/metrics: compare.h, flip.h, ssim.h,
+// convolve.h): known answers, the properties the FLIP paper states, and the
+// same values on every vector path (vector_path.h). Needs gfx_metrics alone.
 #include "metrics/compare.h"
 
 #include <gfx/error.h>
@@ -15,9 +16,9 @@
 #include <tuple>
 
 #include "metrics/convolve.h"
-#include "cli/diff_command.h"
 #include "metrics/flip.h"
 #include "metrics/ssim.h"
+#include "metrics/vector_path.h"
 
 namespace fs = std::filesystem;
 using gfx::ImageRgbF;
@@ -58,18 +59,15 @@ ImageRgbF noisy(const ImageRgbF& a, int amplitude_steps, std::uint32_t seed) {
     return b;
 }
 
-fs::path temp_dir(const std::string& name) {
-    const fs::path dir = fs::path(GFX_BINARY_DIR) / "tests" / "compare_unit" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-void save_png_f(const fs::path& path, const ImageRgbF& img) {
-    gfx::ImageRgba8 out(img.width(), img.height());
-    for (std::size_t i = 0; i < img.pixels().size(); ++i)
-        out.pixels()[i] = gfx::to_rgba8(glm::vec4(img.pixels()[i], 1.0f));
-    gfx::save_png(path, out);
+// f() with the comparison's loops on `path` or a narrower one
+// (vector_path.h), then back on the widest that the CPU has.
+template <class F>
+auto on_path(VectorPath path, F f) {
+    struct Restore {
+        ~Restore() { detail::widest_path = VectorPath::wide; }
+    } restore;
+    detail::widest_path = path;
+    return f();
 }
 
 }  // namespace
@@ -357,55 +355,6 @@ TEST_CASE("heat map: magma from black to pale yellow, NaN at the top", "[compare
     CHECK(mid.g > mid.r);  // viridis is teal in the middle
 }
 
-TEST_CASE("diff command: exit codes, messages, JSON and heat map", "[compare][diff]") {
-    const fs::path dir = temp_dir("diff");
-    const ImageRgbF a = test_image();
-    save_png_f(dir / "a.png", a);
-    save_png_f(dir / "a_copy.png", a);
-    save_png_f(dir / "b.png", noisy(a, 2, 9));
-    save_png_f(dir / "small.png", test_image(20, 10));
-    auto run = [](std::vector<std::string> args, std::string* out_text = nullptr,
-                  std::string* err_text = nullptr) {
-        std::ostringstream out, err;
-        const int rc = run_diff(args, out, err);
-        if (out_text) *out_text = out.str();
-        if (err_text) *err_text = err.str();
-        return rc;
-    };
-    std::string out, err;
-    CHECK(run({(dir / "a.png").string(), (dir / "a_copy.png").string()}, &out) == 0);
-    CHECK(out.find("identical") != std::string::npos);
-    CHECK(run({(dir / "b.png").string(), (dir / "a.png").string()}, &out) == 1);
-    CHECK(out.find("PSNR") != std::string::npos);
-    CHECK(out.find("FLIP") != std::string::npos);
-    CHECK(run({(dir / "b.png").string(), (dir / "a.png").string(), "--tolerance", "2"}) == 0);
-
-    CHECK(run({(dir / "missing.png").string(), (dir / "a.png").string()}, nullptr, &err) == 2);
-    CHECK(err.find("missing.png") != std::string::npos);
-    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
-    CHECK(run({(dir / "small.png").string(), (dir / "a.png").string()}, nullptr, &err) == 2);
-    CHECK(err.find("20x10") != std::string::npos);
-    CHECK(err.find("67x45") != std::string::npos);
-    CHECK(run({(dir / "a.png").string()}, nullptr, &err) == 2);
-    CHECK(run({(dir / "a.png").string(), (dir / "a.png").string(), "--bogus"}) == 2);
-    CHECK(run({(dir / "a.png").string(), (dir / "a.png").string(), "--tolerance", "x"}) == 2);
-
-    const fs::path heat = dir / "heat.png";
-    REQUIRE(run({(dir / "b.png").string(), (dir / "a.png").string(), "--json", "--heatmap",
-                 heat.string()},
-                &out) == 1);
-    const nlohmann::json j = nlohmann::json::parse(out);
-    CHECK(j["width"] == 67);
-    CHECK(j["max_error"] == 2.0);
-    CHECK(j["identical"] == false);
-    CHECK(j["worst"].size() == 5);
-    const gfx::ImageRgba8 h = gfx::load_png(heat);
-    CHECK(h.width() == 67);
-    CHECK(h.height() == 45);
-    REQUIRE(run({(dir / "a.png").string(), (dir / "a.png").string(), "--json"}, &out) == 0);
-    CHECK(nlohmann::json::parse(out)["psnr"] == "inf");
-}
-
 namespace {
 
 // Row s of an image as three planar rows padded with zeros to `padded`.
@@ -541,9 +490,7 @@ TEST_CASE("compare: the 16-float (AVX-512) code gives the 8-float code's values"
                           flip_hdr(c, hdr), compare_images(c, hdr, o).ssim};
     };
     const auto wide = run();
-    detail::narrow_vectors_only = true;
-    const auto narrow = run();
-    detail::narrow_vectors_only = false;
+    const auto narrow = on_path(VectorPath::narrow, run);
     CHECK(std::get<0>(wide).pixels() == std::get<0>(narrow).pixels());
     CHECK(std::get<1>(wide).pixels() == std::get<1>(narrow).pixels());
     CHECK(std::get<2>(wide) == std::get<2>(narrow));
@@ -574,3 +521,267 @@ TEST_CASE("tone_map_srgb_row: srgb_encode(tone_map(scale v)) for every value", "
     std::vector<float> odd(15, 1.0f);
     CHECK_THROWS_AS(tone_map_srgb_row(odd.data(), 15, 1.0f, ToneMapper::aces), std::invalid_argument);
 }
+
+TEST_CASE("vector_path: scalar where GFX_METRICS_SCALAR is set or the CPU is not x86-64",
+          "[compare]") {
+#if defined(GFX_METRICS_SCALAR) || !defined(__x86_64__)
+    CHECK(vector_path() == VectorPath::scalar);
+#else
+    CHECK(vector_path() != VectorPath::scalar);
+#endif
+    CHECK(on_path(VectorPath::scalar, [] { return vector_path(); }) == VectorPath::scalar);
+    CHECK(vector_path() == on_path(VectorPath::wide, [] { return vector_path(); }));
+}
+
+namespace {
+
+double max_abs_difference(const ImageF& a, const ImageF& b) {
+    REQUIRE(a.pixels().size() == b.pixels().size());
+    double worst = 0;
+    for (std::size_t i = 0; i < a.pixels().size(); ++i)
+        worst = std::max(worst, std::abs(double(a.pixels()[i]) - double(b.pixels()[i])));
+    return worst;
+}
+
+// The scalar path's comparison against that of the path this CPU runs (on
+// the scalar build, against itself). Bit for bit where the arithmetic is
+// exact on every path: each pixel's differences are the same operations on
+// the same floats, maxima and counts take no rounding, and between images
+// of 8-bit values (PNGs: whole_steps) the differences are whole steps,
+// whose sums are exact. Within stated bounds where
+// rounding differs: a fused multiply-add (the x86-64-v3 code) against a
+// multiply and an add, and HDR sums taken in another order. The bounds are
+// about 10x the differences measured, and far below any tolerance a
+// manifest states (FLIP and SSIM to 1e-3 at the finest).
+void check_scalar_path(const ImageRgbF& st, const ImageRgbF& ref, const CompareOptions& o,
+                       bool whole_steps = true) {
+    const Comparison v = compare(st, ref, o);
+    const Comparison s = on_path(VectorPath::scalar, [&] { return compare(st, ref, o); });
+    const Metrics &mv = v.metrics, &ms = s.metrics;
+    CHECK(ms.max_error == mv.max_error);
+    CHECK(ms.channel_max_error == mv.channel_max_error);
+    CHECK(ms.failing_pixels == mv.failing_pixels);
+    CHECK(ms.fail_share == mv.fail_share);
+    CHECK(ms.nonfinite_pixels == mv.nonfinite_pixels);
+    REQUIRE(ms.worst.size() == mv.worst.size());
+    for (std::size_t i = 0; i < ms.worst.size(); ++i) {
+        CHECK(ms.worst[i].x == mv.worst[i].x);
+        CHECK(ms.worst[i].row == mv.worst[i].row);
+        CHECK(ms.worst[i].error == mv.worst[i].error);
+    }
+    CHECK(s.error_map.pixels() == v.error_map.pixels());
+    if (!o.hdr && whole_steps) {  // both images on exact 8-bit values
+        CHECK(ms.mean_error == mv.mean_error);
+        CHECK(ms.channel_mean_error == mv.channel_mean_error);
+        CHECK((ms.psnr == mv.psnr || (std::isnan(ms.psnr) && std::isnan(mv.psnr))));
+    } else {
+        CHECK(std::abs(ms.mean_error - mv.mean_error) <= 1e-6 * mv.mean_error);
+        CHECK(std::abs(ms.psnr - mv.psnr) <= 1e-5);
+    }
+    CHECK(std::abs(ms.ssim - mv.ssim) <= 1e-6);
+    const double map = max_abs_difference(s.flip_map, v.flip_map);
+    INFO("FLIP map: largest difference " << map);
+    CHECK(map <= 1e-4);
+    CHECK(std::abs(ms.flip_mean - mv.flip_mean) <= 1e-4);
+    CHECK(std::abs(ms.flip_p50 - mv.flip_p50) <= 1e-4);
+    CHECK(std::abs(ms.flip_p95 - mv.flip_p95) <= 1e-4);
+    CHECK(std::abs(ms.flip_p99 - mv.flip_p99) <= 1e-4);
+}
+
+}  // namespace
+
+TEST_CASE("compare: the scalar path gives the vector paths' metrics", "[compare][scalar]") {
+    // Widths with a tail for every vector width, one pixel, one row.
+    for (auto [w, h] : {std::pair{131, 37}, {1, 1}, {300, 1}, {17, 40}}) {
+        INFO(w << "x" << h);
+        const ImageRgbF a = test_image(std::max(w, 2), std::max(h, 2));
+        ImageRgbF ref(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) ref.at(x, y) = a.at(x, y);
+        const ImageRgbF b = noisy(ref, 40, static_cast<std::uint32_t>(w + h));
+        ImageRgbF c = b;  // not 8-bit values
+        for (RgbF& p : c.pixels()) p = p * 0.997f + 0.001f;
+        ImageRgbF nan = b;
+        nan.at(w / 2, h / 2).g = std::numeric_limits<float>::quiet_NaN();
+        CompareOptions ldr;
+        ldr.tolerance = 10;
+        check_scalar_path(b, ref, ldr);
+        check_scalar_path(c, ref, ldr, false);
+        check_scalar_path(nan, ref, ldr);
+        check_scalar_path(ref, ref, ldr);
+        ImageRgbF hdr = ref, hdr_b = c;
+        for (RgbF& p : hdr.pixels()) p = p * p * 20.0f;
+        for (RgbF& p : hdr_b.pixels()) p = p * p * 19.0f;
+        CompareOptions o;
+        o.hdr = true;
+        o.tolerance = 0.5;
+        check_scalar_path(hdr_b, hdr, o);
+    }
+}
+
+TEST_CASE("filters: the scalar path gives the vector paths' values", "[compare][scalar]") {
+    // Radii up to past the 32 taps kept in place (TapVectors), odd and even.
+    for (int radius : {1, 5, 31, 32, 40}) {
+        INFO("radius " << radius);
+        Kernel1D even = gaussian_kernel(radius / 2.0 + 0.5, radius);
+        Kernel1D odd = even;
+        odd.symmetry = KernelSymmetry::odd;
+        for (int j = 1; j <= radius; ++j) {
+            odd.taps[static_cast<std::size_t>(radius - j)] *= -1.0f;
+            odd.taps64[static_cast<std::size_t>(radius - j)] *= -1.0;
+        }
+        const int n = 133;  // outputs: blocks of every width and a tail
+        const int padded = n + 2 * radius;
+        std::vector<float> in(static_cast<std::size_t>(padded));
+        std::uint32_t seed = 7;
+        for (float& v : in) {
+            seed = seed * 1664525u + 1013904223u;
+            v = static_cast<float>(seed >> 8) / 16777216.0f;
+        }
+        const std::vector<double> in64(in.begin(), in.end());
+        std::vector<const float*> rows;
+        std::vector<const double*> rows64;
+        for (int j = 0; j < 2 * radius + 1; ++j) {
+            rows.push_back(in.data() + j);
+            rows64.push_back(in64.data() + j);
+        }
+        for (const Kernel1D* k : {&even, &odd}) {
+            auto run = [&] {
+                std::vector<float> span(n), across(n), multi_a(n), multi_b(n);
+                std::vector<double> span64(n), across64(n);
+                filter_span(in.data() + radius, span.data(), n, *k);
+                filter_across(rows.data(), across.data(), n, *k);
+                filter_span(in64.data() + radius, span64.data(), n, *k);
+                filter_across(rows64.data(), across64.data(), n, *k);
+                const Kernel1D* ks[2] = {k, &even};
+                float* outs[2] = {multi_a.data(), multi_b.data()};
+                filter_across_multi(rows.data(), outs, n, ks, 2);
+                return std::tuple{span, across, span64, across64, multi_a, multi_b};
+            };
+            const auto v = run();
+            const auto s = on_path(VectorPath::scalar, run);
+            // A sum of 2r + 1 products of values in [0, 1] with weights
+            // summing to 1 (in absolute value): the rounding of a fused
+            // multiply-add against a multiply and an add, once per tap.
+            const double bound = 1e-6 * (radius + 1), bound64 = 1e-15 * (radius + 1);
+            for (int i = 0; i < n; ++i) {
+                INFO("output " << i);
+                const auto at = [i](const auto& vec) { return double(vec[static_cast<std::size_t>(i)]); };
+                CHECK(std::abs(at(std::get<0>(s)) - at(std::get<0>(v))) <= bound);
+                CHECK(std::abs(at(std::get<1>(s)) - at(std::get<1>(v))) <= bound);
+                CHECK(std::abs(at(std::get<2>(s)) - at(std::get<2>(v))) <= bound64);
+                CHECK(std::abs(at(std::get<3>(s)) - at(std::get<3>(v))) <= bound64);
+                // The same operations in the same order: the multi-kernel
+                // sweep gives filter_across's values, on each path.
+                CHECK(at(std::get<4>(s)) == at(std::get<1>(s)));
+                CHECK(at(std::get<4>(v)) == at(std::get<1>(v)));
+            }
+        }
+    }
+}
+
+TEST_CASE("flip: at 300 pixels per degree (filter taps past 32) on every path", "[compare][flip]") {
+    // Above about 230 ppd FLIP's filters have more than 32 taps a side,
+    // which the convolution keeps on the heap as 64-byte vectors: they must
+    // be aligned as such (they were not, and the wide code crashed).
+    const ImageRgbF a = test_image(131, 37);
+    const ImageRgbF b = noisy(a, 40, 5);
+    ImageRgbF hdr = a, hdr_b = b;
+    for (RgbF& p : hdr.pixels()) p = p * p * 20.0f;
+    for (RgbF& p : hdr_b.pixels()) p = p * p * 19.0f;
+    CompareOptions ldr;
+    ldr.flip.pixels_per_degree = 300;
+    CompareOptions h = ldr;
+    h.hdr = true;
+    auto run = [&] { return std::tuple{compare(b, a, ldr), compare(a, a, ldr), compare(hdr_b, hdr, h)}; };
+    const auto wide = run();
+    const auto narrow = on_path(VectorPath::narrow, run);
+    for (const Comparison* c : {&std::get<0>(wide), &std::get<2>(wide)}) {
+        CHECK(c->metrics.flip_mean > 0);
+        for (float v : c->flip_map.pixels()) {
+            REQUIRE(v >= 0.0f);
+            REQUIRE(v <= 1.0f);
+        }
+    }
+    CHECK(std::get<1>(wide).metrics.flip_mean == 0);  // FLIP(a, a) = 0
+    // Seen from farther away (more pixels per degree), noise is less visible.
+    CHECK(std::get<0>(wide).metrics.flip_mean < compare(b, a).metrics.flip_mean);
+    CHECK(std::get<0>(wide).flip_map.pixels() == std::get<0>(narrow).flip_map.pixels());
+    CHECK(std::get<2>(wide).flip_map.pixels() == std::get<2>(narrow).flip_map.pixels());
+    check_scalar_path(b, a, ldr);
+    check_scalar_path(hdr_b, hdr, h);
+}
+
+// The diff command (grader/cli/diff_command.h), where the grader is built
+// (tests/compare.cmake): the clang and scalar CI legs build the metrics and
+// this test without it.
+#if GFX_HAVE_GRADER
+#include "cli/diff_command.h"
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+    const fs::path dir = fs::path(GFX_BINARY_DIR) / "tests" / "compare_unit" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+void save_png_f(const fs::path& path, const ImageRgbF& img) {
+    gfx::ImageRgba8 out(img.width(), img.height());
+    for (std::size_t i = 0; i < img.pixels().size(); ++i)
+        out.pixels()[i] = gfx::to_rgba8(glm::vec4(img.pixels()[i], 1.0f));
+    gfx::save_png(path, out);
+}
+
+}  // namespace
+
+TEST_CASE("diff command: exit codes, messages, JSON and heat map", "[compare][diff]") {
+    const fs::path dir = temp_dir("diff");
+    const ImageRgbF a = test_image();
+    save_png_f(dir / "a.png", a);
+    save_png_f(dir / "a_copy.png", a);
+    save_png_f(dir / "b.png", noisy(a, 2, 9));
+    save_png_f(dir / "small.png", test_image(20, 10));
+    auto run = [](std::vector<std::string> args, std::string* out_text = nullptr,
+                  std::string* err_text = nullptr) {
+        std::ostringstream out, err;
+        const int rc = run_diff(args, out, err);
+        if (out_text) *out_text = out.str();
+        if (err_text) *err_text = err.str();
+        return rc;
+    };
+    std::string out, err;
+    CHECK(run({(dir / "a.png").string(), (dir / "a_copy.png").string()}, &out) == 0);
+    CHECK(out.find("identical") != std::string::npos);
+    CHECK(run({(dir / "b.png").string(), (dir / "a.png").string()}, &out) == 1);
+    CHECK(out.find("PSNR") != std::string::npos);
+    CHECK(out.find("FLIP") != std::string::npos);
+    CHECK(run({(dir / "b.png").string(), (dir / "a.png").string(), "--tolerance", "2"}) == 0);
+
+    CHECK(run({(dir / "missing.png").string(), (dir / "a.png").string()}, nullptr, &err) == 2);
+    CHECK(err.find("missing.png") != std::string::npos);
+    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    CHECK(run({(dir / "small.png").string(), (dir / "a.png").string()}, nullptr, &err) == 2);
+    CHECK(err.find("20x10") != std::string::npos);
+    CHECK(err.find("67x45") != std::string::npos);
+    CHECK(run({(dir / "a.png").string()}, nullptr, &err) == 2);
+    CHECK(run({(dir / "a.png").string(), (dir / "a.png").string(), "--bogus"}) == 2);
+    CHECK(run({(dir / "a.png").string(), (dir / "a.png").string(), "--tolerance", "x"}) == 2);
+
+    const fs::path heat = dir / "heat.png";
+    REQUIRE(run({(dir / "b.png").string(), (dir / "a.png").string(), "--json", "--heatmap",
+                 heat.string()},
+                &out) == 1);
+    const nlohmann::json j = nlohmann::json::parse(out);
+    CHECK(j["width"] == 67);
+    CHECK(j["max_error"] == 2.0);
+    CHECK(j["identical"] == false);
+    CHECK(j["worst"].size() == 5);
+    const gfx::ImageRgba8 h = gfx::load_png(heat);
+    CHECK(h.width() == 67);
+    CHECK(h.height() == 45);
+    REQUIRE(run({(dir / "a.png").string(), (dir / "a.png").string(), "--json"}, &out) == 0);
+    CHECK(nlohmann::json::parse(out)["psnr"] == "inf");
+}
+#endif

@@ -1,8 +1,9 @@
 // Times compare.h's metrics on a synthetic W x H pair (a smooth gradient with
 // a disc, and the same with noise), best of N runs, one thread:
-//   gfx-diff-bench [--cpu] [--narrow] [--8bit] [--only NAME] [W H [N]]
+//   gfx-diff-bench [--cpu] [--narrow | --scalar] [--8bit] [--only NAME] [W H [N]]
 // --cpu reports this thread's CPU time instead of wall time; --narrow keeps
-// to the 8-float (AVX2) code on a CPU with AVX-512.
+// to the 8-float (AVX2) code on a CPU with AVX-512; --scalar runs the
+// portable one-lane code (vector_path.h).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "metrics/convolve.h"
 #include "metrics/flip.h"
 #include "metrics/ssim.h"
+#include "metrics/vector_path.h"
 
 namespace {
 
@@ -52,7 +54,11 @@ int main(int argc, char** argv) {
         ++argv;
     }
     if (argc > 1 && std::strcmp(argv[1], "--narrow") == 0) {
-        gfx::grade::detail::narrow_vectors_only = true;
+        gfx::grade::detail::widest_path = gfx::grade::VectorPath::narrow;
+        --argc;
+        ++argv;
+    } else if (argc > 1 && std::strcmp(argv[1], "--scalar") == 0) {
+        gfx::grade::detail::widest_path = gfx::grade::VectorPath::scalar;
         --argc;
         ++argv;
     }
@@ -101,9 +107,9 @@ int main(int argc, char** argv) {
     const auto ya = gfx::grade::luminance(a);
     const auto yb = gfx::grade::luminance(b);
     double sink = 0;
-    std::printf("%dx%d, best of %d, one thread, %s time, %s vectors:\n", w, h, runs,
+    std::printf("%dx%d, best of %d, one thread, %s time, %s code:\n", w, h, runs,
                 use_cpu_time ? "CPU" : "wall",
-                gfx::grade::use_wide_vectors() ? "16-float (AVX-512)" : "8-float");
+                gfx::grade::vector_path_name(gfx::grade::vector_path()));
     if (want("errors"))
         std::printf("  errors+PSNR+worst  %8.2f ms\n", best_ms(runs, [&] {
                         sink += gfx::grade::compare_images(b, a, psnr_only).psnr;

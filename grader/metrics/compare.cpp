@@ -119,33 +119,33 @@ struct ErrorSums {
 // One row of per-channel differences |s - r| * unit (LDR: snapped to whole
 // steps within 1e-3), their per-pixel maximum into `err`, and the sums.
 // n is a multiple of 8; lanes past the image are 0 on both sides and add
-// nothing. Partial sums are kept in float over 32 pixels (exact for 8-bit
-// steps: integers below 2^24) and then added to double.
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void error_row(const float* const* s,
-                                                                   const float* const* r, int n,
-                                                                   float unit, bool snap,
-                                                                   float tolerance, float* err,
-                                                                   ErrorSums& sums) {
-    using simd::V8;
-    const V8 vunit = simd::broadcast(unit), vtol = simd::broadcast(tolerance);
-    const V8 half = simd::broadcast(0.5f), big = simd::broadcast(1e6f);
-    const V8 near = simd::broadcast(1e-3f), zero = simd::broadcast(0.0f);
-    V8 vmax[3] = {zero, zero, zero};
-    V8 vpeak = zero, vrow = zero;
-    constexpr int chunk = 32 * simd::lanes;
+// nothing. Partial sums are kept in float over 32 pixels per lane (exact
+// for 8-bit steps: integers below 2^24) and then added to double.
+template <class V>
+[[gnu::always_inline]] inline void error_row_impl(const float* const* s, const float* const* r,
+                                                  int n, float unit, bool snap, float tolerance,
+                                                  float* err, ErrorSums& sums) {
+    using simd::broadcast;
+    constexpr int lanes = simd::lanes_of<V>;
+    const V vunit = broadcast<V>(unit), vtol = broadcast<V>(tolerance);
+    const V half = broadcast<V>(0.5f), big = broadcast<V>(1e6f);
+    const V near = broadcast<V>(1e-3f), zero = broadcast<V>(0.0f);
+    V vmax[3] = {zero, zero, zero};
+    V vpeak = zero, vrow = zero;
+    constexpr int chunk = 32 * lanes;
     for (int x0 = 0; x0 < n; x0 += chunk) {
-        V8 csum[3] = {zero, zero, zero};
-        V8 csq = zero;
-        simd::I8 cfail = {};
+        V csum[3] = {zero, zero, zero};
+        V csq = zero;
+        simd::IntOf<V> cfail = {};
         const int x1 = std::min(n, x0 + chunk);
-        for (int x = x0; x < x1; x += simd::lanes) {
-            V8 pixel = zero;
+        for (int x = x0; x < x1; x += lanes) {
+            V pixel = zero;
             for (int c = 0; c < 3; ++c) {
-                const V8 rv = simd::load(r[c] + x);
-                V8 d = simd::from_bits(simd::bits(simd::load(s[c] + x) - rv) & 0x7fffffff) * vunit;
+                const V rv = simd::load<V>(r[c] + x);
+                V d = simd::from_bits(simd::bits(simd::load<V>(s[c] + x) - rv) & 0x7fffffff) * vunit;
                 if (snap) {
-                    const V8 step = simd::to_float(simd::to_int(simd::min(d, big) + half));
-                    const V8 off = step - d;
+                    const V step = simd::to_float(simd::to_int(simd::min(d, big) + half));
+                    const V off = step - d;
                     d = simd::select((simd::max(off, -off) < near) & (d < big), step, d);
                 }
                 csum[c] += d;
@@ -158,19 +158,23 @@ struct ErrorSums {
             vrow = simd::max(vrow, pixel);
             cfail -= pixel > vtol;  // true lanes are -1
         }
-        for (int i = 0; i < simd::lanes; ++i) {
+        for (int i = 0; i < lanes; ++i) {
             for (int c = 0; c < 3; ++c) sums.sum[c] += csum[c][i];
             sums.squares += csq[i];
             sums.failing += static_cast<std::size_t>(cfail[i]);
         }
     }
     sums.row_max = 0;
-    for (int i = 0; i < simd::lanes; ++i) {
+    for (int i = 0; i < lanes; ++i) {
         for (int c = 0; c < 3; ++c) sums.max[c] = std::max(sums.max[c], double(vmax[c][i]));
         sums.peak = std::max(sums.peak, double(vpeak[i]));
         sums.row_max = std::max(sums.row_max, vrow[i]);
     }
 }
+GFX_METRICS_KERNEL_NARROW(error_row, void,
+                          (const float* const* s, const float* const* r, int n, float unit,
+                           bool snap, float tolerance, float* err, ErrorSums& sums),
+                          (s, r, n, unit, snap, tolerance, err, sums), simd::V8, simd::V1)
 
 // Planar copies of one row of an interleaved image, padded with zeros to a
 // multiple of 8.
@@ -181,43 +185,52 @@ void deinterleave(const RgbF* in, int w, float* const* out) {
 
 // Whether any of the 3 planes' first n (a multiple of 8) values is NaN or
 // Inf: an all-ones exponent.
-[[gnu::target_clones("arch=x86-64-v3", "default")]] bool any_nonfinite(const float* const* planes,
-                                                                       int n) {
-    simd::I8 seen = {};
-    const simd::I8 exponent = simd::I8{} + 0x7f800000;
+template <class V>
+[[gnu::always_inline]] inline bool any_nonfinite_impl(const float* const* planes, int n) {
+    using I = simd::IntOf<V>;
+    I seen = {};
+    const I exponent = I{} + 0x7f800000;
     for (int c = 0; c < 3; ++c)
-        for (int x = 0; x < n; x += simd::lanes)
-            seen |= (simd::bits(simd::load(planes[c] + x)) & exponent) == exponent;
+        for (int x = 0; x < n; x += simd::lanes_of<V>)
+            seen |= (simd::bits(simd::load<V>(planes[c] + x)) & exponent) == exponent;
     bool any = false;
-    for (int i = 0; i < simd::lanes; ++i) any |= seen[i] != 0;
+    for (int i = 0; i < simd::lanes_of<V>; ++i) any |= seen[i] != 0;
     return any;
 }
+GFX_METRICS_KERNEL_NARROW(any_nonfinite, bool, (const float* const* planes, int n), (planes, n),
+                          simd::V8, simd::V1)
 
 // The Rec. 709 weights on three planes.
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void weighted_sum_row(const float* const* planes,
-                                                                          int n, float* y) {
-    using simd::V8;
-    for (int x = 0; x < n; x += simd::lanes) {
-        const V8 r = simd::load(planes[0] + x), g = simd::load(planes[1] + x),
-                 b = simd::load(planes[2] + x);
-        simd::store(y + x, simd::broadcast(0.2126f) * r + simd::broadcast(0.7152f) * g +
-                               simd::broadcast(0.0722f) * b);
+template <class V>
+[[gnu::always_inline]] inline void weighted_sum_row_impl(const float* const* planes, int n,
+                                                         float* y) {
+    using simd::broadcast;
+    for (int x = 0; x < n; x += simd::lanes_of<V>) {
+        const V r = simd::load<V>(planes[0] + x), g = simd::load<V>(planes[1] + x),
+                b = simd::load<V>(planes[2] + x);
+        simd::store(y + x, broadcast<V>(0.2126f) * r + broadcast<V>(0.7152f) * g +
+                               broadcast<V>(0.0722f) * b);
     }
 }
+GFX_METRICS_KERNEL_NARROW(weighted_sum_row, void, (const float* const* planes, int n, float* y),
+                          (planes, n, y), simd::V8, simd::V1)
 
 // SSIM's grey row from planar LDR values: each clamped to [0, 1], then the
 // Rec. 709 weights.
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void ldr_luminance_row(
-    const float* const* planes, int n, float* y) {
-    using simd::V8;
-    for (int x = 0; x < n; x += simd::lanes) {
-        const V8 r = simd::clamp(simd::load(planes[0] + x), 0.0f, 1.0f);
-        const V8 g = simd::clamp(simd::load(planes[1] + x), 0.0f, 1.0f);
-        const V8 b = simd::clamp(simd::load(planes[2] + x), 0.0f, 1.0f);
-        simd::store(y + x, simd::broadcast(0.2126f) * r + simd::broadcast(0.7152f) * g +
-                               simd::broadcast(0.0722f) * b);
+template <class V>
+[[gnu::always_inline]] inline void ldr_luminance_row_impl(const float* const* planes, int n,
+                                                          float* y) {
+    using simd::broadcast;
+    for (int x = 0; x < n; x += simd::lanes_of<V>) {
+        const V r = simd::clamp(simd::load<V>(planes[0] + x), 0.0f, 1.0f);
+        const V g = simd::clamp(simd::load<V>(planes[1] + x), 0.0f, 1.0f);
+        const V b = simd::clamp(simd::load<V>(planes[2] + x), 0.0f, 1.0f);
+        simd::store(y + x, broadcast<V>(0.2126f) * r + broadcast<V>(0.7152f) * g +
+                               broadcast<V>(0.0722f) * b);
     }
 }
+GFX_METRICS_KERNEL_NARROW(ldr_luminance_row, void, (const float* const* planes, int n, float* y),
+                          (planes, n, y), simd::V8, simd::V1)
 
 // SSIM's grey row of an HDR image from planar values: each channel
 // tone-mapped at `scale` and sRGB-encoded (in `work`, 3 n floats), then the

@@ -28,12 +28,11 @@ Kernel1D gaussian_kernel(double sigma, int radius) {
 
 namespace {
 
-// Four vectors (of 8 or 16 floats, or 4 doubles) of outputs at a time: the
-// accumulators stay in registers while the taps are swept. The tail of a
-// row goes through the scalar loops, which do the same operations in the
-// same order, so every output gets the same value whatever the vector width.
-typedef float V16 __attribute__((vector_size(64)));
-typedef double D8 __attribute__((vector_size(64)));
+// Four vectors (of 16, 8 or 1 floats, or 8, 4 or 1 doubles) of outputs at a
+// time: the accumulators stay in registers while the taps are swept. The
+// tail of a row goes through the scalar loops, which do the same operations
+// in the same order, so every output gets the same value whatever the vector
+// width.
 
 template <class V, class T>
 constexpr int width = static_cast<int>(sizeof(V) / sizeof(T));
@@ -61,7 +60,7 @@ template <class V, class T>
 template <class V, class T>
 class TapVectors {
   public:
-    TapVectors(const T* taps, int radius, bool even) {
+    [[gnu::always_inline]] TapVectors(const T* taps, int radius, bool even) {
         V* w = radius < local ? local_ : (heap_.resize(static_cast<std::size_t>(radius) + 1), heap_.data());
         w[0] = splat<V>(even ? taps[radius] : T(0));
         for (int j = 1; j <= radius; ++j) w[j] = splat<V>(taps[radius + j]);
@@ -72,7 +71,7 @@ class TapVectors {
   private:
     static constexpr int local = 32;
     V local_[local];
-    std::vector<V> heap_;
+    simd::Buffer<V> heap_;  // aligned as V: the taps are read as whole vectors
     const V* w_ = nullptr;
 };
 
@@ -97,7 +96,13 @@ template <bool Even, class V, class T>
 // rounds differently.
 template <class T>
 [[gnu::always_inline]] inline void in_order(T& acc) {
-    asm("" : "+x"(acc));
+#if defined(__x86_64__) || defined(__i386__)
+    asm("" : "+x"(acc));  // in an SSE register
+#elif defined(__aarch64__)
+    asm("" : "+w"(acc));  // in a SIMD/FP register
+#else
+    asm("" : "+m"(acc));  // elsewhere through memory: slower, as exact
+#endif
 }
 
 template <bool Even, class T>
@@ -177,10 +182,9 @@ template <class V, class T>
 // time (Even...). Two vectors of outputs per kernel, so that the
 // accumulators fit the registers. Each output sees the same operations in
 // the same order as in span_block / across_block.
-template <bool... Even>
+template <class V, bool... Even>
 [[gnu::always_inline]] inline void multi_block(const float* const* rows, int x, float* const* outs,
                                                const float* const* taps, int radius) {
-    using V = simd::V8;
     constexpr int K = sizeof...(Even);
     constexpr bool even[K] = {Even...};
     constexpr int n = width<V, float>;
@@ -208,7 +212,7 @@ template <bool... Even>
         for (int q = 0; q < q_n; ++q) store(outs[i] + x + q * n, acc[i][q]);
 }
 
-template <bool... Even>
+template <class V, bool... Even>
 [[gnu::always_inline]] inline void multi(const float* const* rows, float* const* outs, int n,
                                          const Kernel1D* const* ks) {
     constexpr int K = sizeof...(Even);
@@ -216,9 +220,9 @@ template <bool... Even>
     const float* taps[K];
     for (int i = 0; i < K; ++i) taps[i] = ks[i]->taps.data();
     const int r = ks[0]->radius;
-    constexpr int step = 16;
+    constexpr int step = 2 * width<V, float>;  // multi_block's q_n vectors
     int x = 0;
-    for (; x + step <= n; x += step) multi_block<Even...>(rows, x, outs, taps, r);
+    for (; x + step <= n; x += step) multi_block<V, Even...>(rows, x, outs, taps, r);
     for (; x < n; ++x)
         for (int i = 0; i < K; ++i)
             outs[i][x] = even[i] ? across_one<true>(rows, x, taps[i], r)
@@ -226,72 +230,79 @@ template <bool... Even>
 }
 
 // Dispatches on the kernels' symmetries (2 or 3 kernels).
-[[gnu::always_inline]] inline void multi_any(const float* const* rows, float* const* outs, int n,
-                                             const Kernel1D* const* ks, int count) {
+template <class V>
+[[gnu::always_inline]] inline void across_multi_impl(const float* const* rows, float* const* outs, int n,
+                                              const Kernel1D* const* ks, int count) {
     auto e = [&](int i) { return ks[i]->symmetry == KernelSymmetry::even ? 1 : 0; };
     if (count == 2) {
         switch (e(0) * 2 + e(1)) {
-            case 0: return multi<false, false>(rows, outs, n, ks);
-            case 1: return multi<false, true>(rows, outs, n, ks);
-            case 2: return multi<true, false>(rows, outs, n, ks);
-            default: return multi<true, true>(rows, outs, n, ks);
+            case 0: return multi<V, false, false>(rows, outs, n, ks);
+            case 1: return multi<V, false, true>(rows, outs, n, ks);
+            case 2: return multi<V, true, false>(rows, outs, n, ks);
+            default: return multi<V, true, true>(rows, outs, n, ks);
         }
     }
     switch (e(0) * 4 + e(1) * 2 + e(2)) {
-        case 0: return multi<false, false, false>(rows, outs, n, ks);
-        case 1: return multi<false, false, true>(rows, outs, n, ks);
-        case 2: return multi<false, true, false>(rows, outs, n, ks);
-        case 3: return multi<false, true, true>(rows, outs, n, ks);
-        case 4: return multi<true, false, false>(rows, outs, n, ks);
-        case 5: return multi<true, false, true>(rows, outs, n, ks);
-        case 6: return multi<true, true, false>(rows, outs, n, ks);
-        default: return multi<true, true, true>(rows, outs, n, ks);
+        case 0: return multi<V, false, false, false>(rows, outs, n, ks);
+        case 1: return multi<V, false, false, true>(rows, outs, n, ks);
+        case 2: return multi<V, false, true, false>(rows, outs, n, ks);
+        case 3: return multi<V, false, true, true>(rows, outs, n, ks);
+        case 4: return multi<V, true, false, false>(rows, outs, n, ks);
+        case 5: return multi<V, true, false, true>(rows, outs, n, ks);
+        case 6: return multi<V, true, true, false>(rows, outs, n, ks);
+        default: return multi<V, true, true, true>(rows, outs, n, ks);
     }
 }
+
+// The four filters, over the kernel's float or double taps.
+template <class V>
+[[gnu::always_inline]] inline void span_f_impl(const float* in, float* out, int n, const Kernel1D& k) {
+    span<V>(in, out, n, k.taps.data(), k.radius, k.symmetry == KernelSymmetry::even);
+}
+template <class V>
+[[gnu::always_inline]] inline void across_f_impl(const float* const* rows, float* out, int n,
+                                                 const Kernel1D& k) {
+    across<V>(rows, out, n, k.taps.data(), k.radius, k.symmetry == KernelSymmetry::even);
+}
+template <class V>
+[[gnu::always_inline]] inline void span_d_impl(const double* in, double* out, int n,
+                                               const Kernel1D& k) {
+    span<V>(in, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
+}
+template <class V>
+[[gnu::always_inline]] inline void across_d_impl(const double* const* rows, double* out, int n,
+                                                 const Kernel1D& k) {
+    across<V>(rows, out, n, k.taps64.data(), k.radius, k.symmetry == KernelSymmetry::even);
+}
+
+// Each at every width of the build (simd.h). The 16-float and x86-64-v3
+// code do the same operations per output, hence give the same values.
+GFX_METRICS_KERNEL(span_f, void, (const float* in, float* out, int n, const Kernel1D& k),
+                   (in, out, n, k), simd::V16, simd::V8, simd::V1)
+GFX_METRICS_KERNEL(across_f, void, (const float* const* rows, float* out, int n, const Kernel1D& k),
+                   (rows, out, n, k), simd::V16, simd::V8, simd::V1)
+GFX_METRICS_KERNEL(span_d, void, (const double* in, double* out, int n, const Kernel1D& k),
+                   (in, out, n, k), simd::D8, simd::D4, simd::D1)
+GFX_METRICS_KERNEL(across_d, void, (const double* const* rows, double* out, int n, const Kernel1D& k),
+                   (rows, out, n, k), simd::D8, simd::D4, simd::D1)
+GFX_METRICS_KERNEL_NARROW(across_multi, void,
+                          (const float* const* rows, float* const* outs, int n,
+                           const Kernel1D* const* ks, int count),
+                          (rows, outs, n, ks, count), simd::V8, simd::V1)
 
 }  // namespace
 
-[[gnu::target_clones("arch=x86-64-v3", "default")]] void filter_across_multi(
-    const float* const* rows, float* const* outs, int n, const Kernel1D* const* ks, int count) {
-    multi_any(rows, outs, n, ks, count);
+void filter_span(const float* in, float* out, int n, const Kernel1D& k) { span_f(in, out, n, k); }
+void filter_across(const float* const* rows, float* out, int n, const Kernel1D& k) {
+    across_f(rows, out, n, k);
 }
-
-bool detail::narrow_vectors_only = false;
-
-bool use_wide_vectors() {
-    static const bool wide = [] {
-        __builtin_cpu_init();
-        return __builtin_cpu_supports("x86-64-v4") != 0;
-    }();
-    return wide && !detail::narrow_vectors_only;
+void filter_span(const double* in, double* out, int n, const Kernel1D& k) { span_d(in, out, n, k); }
+void filter_across(const double* const* rows, double* out, int n, const Kernel1D& k) {
+    across_d(rows, out, n, k);
 }
-
-// Each filter three ways: with 64-byte vectors where the CPU has AVX-512
-// (x86-64-v4: Intel since Skylake-SP, AMD since Zen 4; on Intel each
-// instruction then does twice the work at the same rate), with 32-byte ones
-// for x86-64-v3 and the baseline (clones), and the function that picks one.
-// The 64-byte and x86-64-v3 code do the same operations per output, hence
-// give the same values. PASS is span (rows along x) or across (down columns).
-#define GFX_FILTER_WAYS(NAME, PASS, T, SOURCE, WIDE, NARROW, TAPS)                               \
-    namespace {                                                                                   \
-    [[gnu::target("arch=x86-64-v4")]] void NAME##_wide(SOURCE src, T* out, int n,               \
-                                                        const Kernel1D& k) {                     \
-        PASS<WIDE>(src, out, n, k.TAPS.data(), k.radius, k.symmetry == KernelSymmetry::even);    \
-    }                                                                                             \
-    [[gnu::target_clones("arch=x86-64-v3", "default")]] void NAME##_narrow(                     \
-        SOURCE src, T* out, int n, const Kernel1D& k) {                                           \
-        PASS<NARROW>(src, out, n, k.TAPS.data(), k.radius, k.symmetry == KernelSymmetry::even);  \
-    }                                                                                             \
-    }                                                                                             \
-    void NAME(SOURCE src, T* out, int n, const Kernel1D& k) {                                     \
-        if (use_wide_vectors()) return NAME##_wide(src, out, n, k);                               \
-        NAME##_narrow(src, out, n, k);                                                            \
-    }
-
-GFX_FILTER_WAYS(filter_span, span, float, const float*, V16, simd::V8, taps)
-GFX_FILTER_WAYS(filter_across, across, float, const float* const*, V16, simd::V8, taps)
-GFX_FILTER_WAYS(filter_span, span, double, const double*, D8, simd::D4, taps64)
-GFX_FILTER_WAYS(filter_across, across, double, const double* const*, D8, simd::D4, taps64)
-#undef GFX_FILTER_WAYS
+void filter_across_multi(const float* const* rows, float* const* outs, int n,
+                         const Kernel1D* const* ks, int count) {
+    across_multi(rows, outs, n, ks, count);
+}
 
 }  // namespace gfx::grade

@@ -42,16 +42,7 @@ void filter_across_multi(const float* const* rows, float* const* outs, int n,
 // differences of nearly equal sums, which float would blur by ~1e-7
 // against a constant of 9e-4).
 void filter_span(const double* in, double* out, int n, const Kernel1D& k);
-// (All four use 64-byte vectors where the CPU has AVX-512, with the same
-// results as the 32-byte code.)
 void filter_across(const double* const* rows, double* out, int n, const Kernel1D& k);
-
-namespace detail {
-// Tests set this to compare the 16-float paths with the 8-float ones.
-extern bool narrow_vectors_only;
-}  // namespace detail
-
-// Whether the comparison's loops take their 64-byte (AVX-512) versions.
-bool use_wide_vectors();
+// (Each of these runs on the path that vector_path() names: vector_path.h.)
 
 }  // namespace gfx::grade

@@ -481,19 +481,13 @@ template <class V>
     }
 }
 
-// Each row kernel twice: at 16 floats for CPUs with AVX-512 (the same
-// operations per lane as the 8-float x86-64-v3 code, hence the same
-// values), at 8 for the rest (x86-64-v3 and baseline clones). Rows are
-// padded to simd::row_multiple, so either width covers them whole.
-#define GFX_FLIP_ROW_KERNEL(NAME, RET, PARAMS, ARGS)                                            \
-    [[gnu::target("arch=x86-64-v4")]] RET NAME##_wide PARAMS { return NAME##_impl<simd::V16> ARGS; } \
-    [[gnu::target_clones("arch=x86-64-v3", "default")]] RET NAME##_narrow PARAMS {                \
-        return NAME##_impl<simd::V8> ARGS;                                                        \
-    }                                                                                             \
-    RET NAME PARAMS {                                                                             \
-        if (use_wide_vectors()) return NAME##_wide ARGS;                                          \
-        return NAME##_narrow ARGS;                                                                \
-    }
+// Each row kernel at every width of the build (simd.h): 16 floats for CPUs
+// with AVX-512 (the same operations per lane as the 8-float x86-64-v3 code,
+// hence the same values), 8 for the other x86-64 CPUs (x86-64-v3 and
+// baseline clones), one for the scalar path. Rows are padded to
+// simd::row_multiple, so every width covers them whole.
+#define GFX_FLIP_ROW_KERNEL(NAME, RET, PARAMS, ARGS) \
+    GFX_METRICS_KERNEL(NAME, RET, PARAMS, ARGS, simd::V16, simd::V8, simd::V1)
 
 GFX_FLIP_ROW_KERNEL(transfer_row, void, (float* c, int n, const Transfer& t), (c, n, t))
 GFX_FLIP_ROW_KERNEL(srgb_encode_row, void, (float* c, int n), (c, n))

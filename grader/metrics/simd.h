@@ -1,38 +1,60 @@
 #pragma once
 // Float vectors for the comparison's inner loops (GCC/Clang vector
-// extensions), written once as templates over the vector type. The loops
-// that use them are compiled three ways: with 16-float vectors for AVX-512
-// (x86-64-v4: Intel since Skylake-SP, AMD since Zen 4), where on Intel each
-// instruction then does twice the work at the same rate; with 8-float
-// vectors through [[gnu::target_clones("arch=x86-64-v3", "default")]] for
-// AVX2 with fused multiply-add (any x86-64 CPU since 2013-2015) and for the
-// baseline x86-64 (where each vector op becomes two SSE ops). The choice is
-// made once, from the CPU (use_wide_vectors() in convolve.h). The 16- and
-// 8-float AVX2 code do the same operations per lane, so they give the same
-// values (a test checks it); the baseline differs only in rounding where a
-// multiply-add is fused, ~1e-7 relative per operation. On one machine the
-// results are always the same.
+// extensions), written once as templates over the vector type. Each loop is
+// compiled at the widths of the build (GFX_METRICS_KERNEL below), and
+// vector_path() (convolve.h) picks one, once, from the CPU:
+//  - wide: 16-float vectors for AVX-512 (x86-64-v4: Intel since Skylake-SP,
+//    AMD since Zen 4), where on Intel each instruction then does twice the
+//    work at the same rate;
+//  - narrow: 8-float vectors through [[gnu::target_clones("arch=x86-64-v3",
+//    "default")]], for AVX2 with fused multiply-add (any x86-64 CPU since
+//    2013-2015) and for the baseline x86-64 (each vector op two SSE ops);
+//  - scalar: the same templates one lane wide (V1), with no target
+//    attribute: portable code for any CPU that GCC or Clang compiles for.
+//    It is the only path on CPUs other than x86-64 and where the CMake
+//    option GFX_METRICS_SCALAR is on; tests run it beside the others.
+// Every path does the same operations per lane. The 16- and 8-float AVX2
+// code hence give the same values (a test checks it); the baseline and the
+// scalar path differ from them only in rounding where a multiply-add is
+// fused (~1e-7 relative per operation), and sums over lanes differ in the
+// order of their additions. On one machine and path the results are always
+// the same.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <new>
 #include <vector>
 
+#include "metrics/vector_path.h"
+
+// The vector paths: x86-64 with GCC or Clang, unless GFX_METRICS_SCALAR.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(GFX_METRICS_SCALAR)
+#define GFX_METRICS_VECTOR 1
+#else
+#define GFX_METRICS_VECTOR 0
+#endif
+
 // The vectors never cross a function boundary that is not inlined, so the
-// ABI note GCC gives for 32-byte vectors without AVX does not apply. (The
-// pragma stays on for the rest of the including file: only the comparison's
-// own .cpp files include this header.)
+// ABI notes that GCC and Clang give for 32- and 64-byte vectors without AVX
+// do not apply. (The pragma stays on for the rest of the including file:
+// only the comparison's own .cpp files include this header.) Clang makes
+// the note an error where a function compiled with AVX calls one without,
+// before inlining: so the loops are templates marked always_inline, without
+// target attributes (NAME##_impl), called with pointers only from the
+// functions that carry them (GFX_METRICS_KERNEL).
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace gfx::grade::simd {
 
 // Storage for rows that the loops read a vector at a time: 64-byte aligned,
 // so that an aligned vector never straddles two cache lines (malloc gives
-// 16 bytes, with which every other 32-byte load would).
+// 16 bytes, with which every other 32-byte load would); and for vectors
+// themselves, which the compiler loads with instructions that require their
+// alignment (up to 64 bytes), where std::allocator gives 16.
 template <class T>
 struct AlignedAllocator {
     using value_type = T;
-    static constexpr std::align_val_t alignment{64};
+    static constexpr std::align_val_t alignment{alignof(T) > 64 ? alignof(T) : 64};
     AlignedAllocator() = default;
     template <class U>
     AlignedAllocator(const AlignedAllocator<U>&) {}
@@ -51,6 +73,10 @@ inline constexpr int lanes = 8;
 // 64-byte vectors, for code compiled for x86-64-v4 (AVX-512).
 typedef float V16 __attribute__((vector_size(64)));
 typedef std::int32_t I16 __attribute__((vector_size(64)));
+typedef double D8 __attribute__((vector_size(64)));
+// One lane: the scalar path (the same operations as a lane of the others).
+typedef float V1 __attribute__((vector_size(4)));
+typedef double D1 __attribute__((vector_size(8)));
 // Rows that either width reads are padded to a multiple of this.
 inline constexpr int row_multiple = 16;
 
@@ -189,3 +215,40 @@ template <class V>
 }
 
 }  // namespace gfx::grade::simd
+
+// Defines NAME PARAMS, which runs NAME##_impl<V> ARGS (a template marked
+// always_inline) at the vector width that vector_path() picks among those of
+// this build: WIDE (16 floats, x86-64-v4), NARROW (8 floats, clones for
+// x86-64-v3 and the baseline), ONE (a lane: the scalar path). Macros,
+// because the target attributes must sit on a function of its own per width.
+#if GFX_METRICS_VECTOR
+#define GFX_METRICS_KERNEL(NAME, RET, PARAMS, ARGS, WIDE, NARROW, ONE)                        \
+    [[gnu::target("arch=x86-64-v4")]] RET NAME##_wide PARAMS { return NAME##_impl<WIDE> ARGS; } \
+    GFX_METRICS_NARROW_AND_SCALAR(NAME, RET, PARAMS, ARGS, NARROW, ONE)                       \
+    RET NAME PARAMS {                                                                         \
+        switch (::gfx::grade::vector_path()) {                                                \
+            case ::gfx::grade::VectorPath::wide: return NAME##_wide ARGS;                     \
+            case ::gfx::grade::VectorPath::narrow: return NAME##_narrow ARGS;                 \
+            case ::gfx::grade::VectorPath::scalar: break;                                     \
+        }                                                                                     \
+        return NAME##_scalar ARGS;                                                            \
+    }
+// The same without a 16-float version: the wide path runs the 8-float one.
+#define GFX_METRICS_KERNEL_NARROW(NAME, RET, PARAMS, ARGS, NARROW, ONE)                       \
+    GFX_METRICS_NARROW_AND_SCALAR(NAME, RET, PARAMS, ARGS, NARROW, ONE)                       \
+    RET NAME PARAMS {                                                                         \
+        if (::gfx::grade::vector_path() == ::gfx::grade::VectorPath::scalar)                  \
+            return NAME##_scalar ARGS;                                                        \
+        return NAME##_narrow ARGS;                                                            \
+    }
+#define GFX_METRICS_NARROW_AND_SCALAR(NAME, RET, PARAMS, ARGS, NARROW, ONE)                   \
+    [[gnu::target_clones("arch=x86-64-v3", "default")]] RET NAME##_narrow PARAMS {            \
+        return NAME##_impl<NARROW> ARGS;                                                      \
+    }                                                                                         \
+    RET NAME##_scalar PARAMS { return NAME##_impl<ONE> ARGS; }
+#else
+#define GFX_METRICS_KERNEL(NAME, RET, PARAMS, ARGS, WIDE, NARROW, ONE) \
+    RET NAME PARAMS { return NAME##_impl<ONE> ARGS; }
+#define GFX_METRICS_KERNEL_NARROW(NAME, RET, PARAMS, ARGS, NARROW, ONE) \
+    RET NAME PARAMS { return NAME##_impl<ONE> ARGS; }
+#endif

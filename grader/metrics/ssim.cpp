@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "metrics/convolve.h"
+#include "metrics/simd.h"
 
 namespace gfx::grade {
 
@@ -44,9 +45,12 @@ double detail::ssim_rows(int w, int h, const SsimRows& source, const SsimOptions
 
 namespace {
 
-// The five maps x, y, x^2, y^2, xy of one row, in double.
-[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void moments_row(
-    const float* xs, const float* ys, int w, double* const* in) {
+// The five maps x, y, x^2, y^2, xy of one row, in double. (These loops are
+// left to the compiler's vectoriser: the lane type V is unused, and only
+// picks the path's target attributes.)
+template <class V>
+[[gnu::always_inline]] inline void moments_row_impl(const float* xs, const float* ys, int w,
+                                                    double* const* in) {
     double* m0 = in[0];
     double* m1 = in[1];
     double* m2 = in[2];
@@ -64,8 +68,9 @@ namespace {
 
 // Wang et al.'s ratio at each window position of one row, from the filtered
 // maps: the means, and the second moments from which the variances follow.
-[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void ssim_row(
-    const double* const* v, int n, double c1, double c2, double* out) {
+template <class V>
+[[gnu::always_inline]] inline void ssim_row_impl(const double* const* v, int n, double c1,
+                                                 double c2, double* out) {
     const double* ex = v[0];
     const double* ey = v[1];
     const double* exx = v[2];
@@ -81,6 +86,11 @@ namespace {
         out[i] = num / den;
     }
 }
+
+GFX_METRICS_KERNEL(moments_row, void, (const float* xs, const float* ys, int w, double* const* in),
+                   (xs, ys, w, in), simd::D8, simd::D4, simd::D1)
+GFX_METRICS_KERNEL(ssim_row, void, (const double* const* v, int n, double c1, double c2, double* out),
+                   (v, n, c1, c2, out), simd::D8, simd::D4, simd::D1)
 
 }  // namespace
 
