@@ -1,6 +1,10 @@
 # Warnings on everywhere, as errors only where asked (CI keeps the tree clean).
 option(GFX_WERROR "Treat warnings as errors" OFF)
-set(GFX_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-missing-field-initializers)
+set(GFX_WARNING_FLAGS -Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND GFX_WARNING_FLAGS -Wshadow=local)  # GCC's; Clang has no such level
+endif()
+list(APPEND GFX_WARNING_FLAGS -Wno-missing-field-initializers)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     # GCC 12 reports -Wrestrict inside libstdc++ for `"literal" + std::string`
     # at -O2 (GCC bug 105329), a false positive in code we do not own.

@@ -7,7 +7,7 @@ find_program(GFX_COMPARE_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT GFX_COMPARE_PYTHON)
     find_program(GFX_COMPARE_PYTHON NAMES python3)
 endif()
-if(GFX_COMPARE_PYTHON)
+if(GFX_COMPARE_PYTHON AND TARGET gfx_grader_lib)  # gfx-diff (bench/diff) needs the grader
     add_test(NAME compare.skimage
              COMMAND "${GFX_COMPARE_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/compare/check_metrics.py"
                      $<TARGET_FILE:gfx-diff> "${CMAKE_CURRENT_BINARY_DIR}/compare_work")

@@ -15,6 +15,7 @@ BUILD_PACKAGES=(
 TEST_PACKAGES=(
     xvfb xauth python3 python3-numpy python3-skimage python3-pil chromium
     imagemagick openimageio-tools x11-apps x11-utils libxml2-utils
+    clang  # the clang CI leg (CMakePresets.json, tools/test.sh)
 )
 
 wanted=("${BUILD_PACKAGES[@]}")

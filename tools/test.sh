@@ -28,8 +28,34 @@ asan_build() {
     done
     cmake --build --preset asan -j "$jobs" --target "${targets[@]}"
 }
+# ---- Portability legs: Clang and the metrics' scalar path ------------------
+# The image metrics' and the framework's unit tests, built with Clang (preset
+# clang) and with the metrics' portable scalar path alone (preset scalar):
+# the code that has more than one way to build (grader/metrics/simd.h) and
+# the framework under a second compiler. Only these tests, without the
+# grader and the labs, so that the legs cost little: they build in the
+# background beside the sanitizers' build, and their tests run at the end.
+legs_presets=(clang scalar)
+legs_tests=(compare image mesh camera manifest)
+legs_build() {
+    local preset targets=("${legs_tests[@]/#/test-}")
+    for preset in "${legs_presets[@]}"; do
+        cmake --preset "$preset" >/dev/null
+        cmake --build --preset "$preset" -j "$jobs" --target "${targets[@]}"
+    done
+}
+legs_test() {
+    local preset regex
+    regex="^unit\.($(IFS='|'; echo "${legs_tests[*]}"))\."
+    for preset in "${legs_presets[@]}"; do
+        ctest --preset "$preset" -j "$jobs" -R "$regex"
+    done
+}
+# ---- end of the portability legs -------------------------------------------
+
 if [[ ${GFX_TEST_STAGE:-} == asan-build ]]; then  # the background build below
     asan_build
+    legs_build  # the portability legs, after it at the same low priority
     exit
 fi
 
@@ -63,5 +89,6 @@ ctest --preset default -j "$jobs"
 rc=0
 wait "$asan_pid" || rc=$?
 cat "$asan_log"
-[[ $rc == 0 ]] || { echo "tools/test.sh: the sanitizer build failed (exit $rc)"; exit "$rc"; }
+[[ $rc == 0 ]] || { echo "tools/test.sh: the background build (sanitizers, portability legs) failed (exit $rc)"; exit "$rc"; }
 ctest --preset asan -j "$jobs" -R '^(unit|contract)\.' -E '^unit\.sandbox\.'
+legs_test

@@ -277,7 +277,7 @@ double hyab(const std::array<double, 3>& x, const std::array<double, 3>& y) {
 // ---- Row kernels ----------------------------------------------------------
 // Each works on n values with n a multiple of 8 (the buffers carry slack
 // past the image width, whose lanes are computed and never used), on
-// structure-of-arrays rows, compiled for AVX2 and baseline (simd.h).
+// structure-of-arrays rows, compiled for each path (simd.h).
 
 int round_up(int n) { return (n + simd::row_multiple - 1) / simd::row_multiple * simd::row_multiple; }
 
@@ -483,9 +483,9 @@ template <class V>
 
 // Each row kernel at every width of the build (simd.h): 16 floats for CPUs
 // with AVX-512 (the same operations per lane as the 8-float x86-64-v3 code,
-// hence the same values), 8 for the other x86-64 CPUs (x86-64-v3 and
-// baseline clones), one for the scalar path. Rows are padded to
-// simd::row_multiple, so every width covers them whole.
+// hence the same values), 8 for those with AVX2 (x86-64-v3), one for the
+// scalar path. Rows are padded to simd::row_multiple, so every width covers
+// them whole.
 #define GFX_FLIP_ROW_KERNEL(NAME, RET, PARAMS, ARGS) \
     GFX_METRICS_KERNEL(NAME, RET, PARAMS, ARGS, simd::V16, simd::V8, simd::V1)
 

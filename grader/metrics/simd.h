@@ -2,23 +2,25 @@
 // Float vectors for the comparison's inner loops (GCC/Clang vector
 // extensions), written once as templates over the vector type. Each loop is
 // compiled at the widths of the build (GFX_METRICS_KERNEL below), and
-// vector_path() (convolve.h) picks one, once, from the CPU:
+// vector_path() (vector_path.h) picks one, once, from the CPU:
 //  - wide: 16-float vectors for AVX-512 (x86-64-v4: Intel since Skylake-SP,
 //    AMD since Zen 4), where on Intel each instruction then does twice the
 //    work at the same rate;
-//  - narrow: 8-float vectors through [[gnu::target_clones("arch=x86-64-v3",
-//    "default")]], for AVX2 with fused multiply-add (any x86-64 CPU since
-//    2013-2015) and for the baseline x86-64 (each vector op two SSE ops);
+//  - narrow: 8-float vectors for AVX2 with fused multiply-add (x86-64-v3:
+//    any x86-64 CPU since 2013-2015);
 //  - scalar: the same templates one lane wide (V1), with no target
 //    attribute: portable code for any CPU that GCC or Clang compiles for.
 //    It is the only path on CPUs other than x86-64 and where the CMake
-//    option GFX_METRICS_SCALAR is on; tests run it beside the others.
-// Every path does the same operations per lane. The 16- and 8-float AVX2
-// code hence give the same values (a test checks it); the baseline and the
-// scalar path differ from them only in rounding where a multiply-add is
-// fused (~1e-7 relative per operation), and sums over lanes differ in the
-// order of their additions. On one machine and path the results are always
-// the same.
+//    option GFX_METRICS_SCALAR is on, and the path of x86-64 CPUs without
+//    AVX2; tests run it beside the others.
+// Explicit targets and a choice at run time rather than target_clones:
+// Clang 14 resolves target_clones("arch=x86-64-v3") to the default clone
+// on every CPU.
+// Every path does the same operations per lane. The 16- and 8-float code
+// hence give the same values (a test checks it); the scalar path differs
+// from them only in rounding where a multiply-add is fused (~1e-7 relative
+// per operation), and sums over lanes differ in the order of their
+// additions. On one machine and path the results are always the same.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -218,9 +220,9 @@ template <class V>
 
 // Defines NAME PARAMS, which runs NAME##_impl<V> ARGS (a template marked
 // always_inline) at the vector width that vector_path() picks among those of
-// this build: WIDE (16 floats, x86-64-v4), NARROW (8 floats, clones for
-// x86-64-v3 and the baseline), ONE (a lane: the scalar path). Macros,
-// because the target attributes must sit on a function of its own per width.
+// this build: WIDE (16 floats, x86-64-v4), NARROW (8 floats, x86-64-v3),
+// ONE (a lane: the scalar path). Macros, because the target attributes must
+// sit on a function of their own per width.
 #if GFX_METRICS_VECTOR
 #define GFX_METRICS_KERNEL(NAME, RET, PARAMS, ARGS, WIDE, NARROW, ONE)                        \
     [[gnu::target("arch=x86-64-v4")]] RET NAME##_wide PARAMS { return NAME##_impl<WIDE> ARGS; } \
@@ -242,7 +244,7 @@ template <class V>
         return NAME##_narrow ARGS;                                                            \
     }
 #define GFX_METRICS_NARROW_AND_SCALAR(NAME, RET, PARAMS, ARGS, NARROW, ONE)                   \
-    [[gnu::target_clones("arch=x86-64-v3", "default")]] RET NAME##_narrow PARAMS {            \
+    [[gnu::target("arch=x86-64-v3")]] RET NAME##_narrow PARAMS {                              \
         return NAME##_impl<NARROW> ARGS;                                                      \
     }                                                                                         \
     RET NAME##_scalar PARAMS { return NAME##_impl<ONE> ARGS; }

@@ -10,15 +10,22 @@ namespace {
 
 VectorPath cpu_path() {
 #if GFX_METRICS_VECTOR
-    // The features of x86-64-v4 (AVX-512 F, BW, CD, DQ, VL) and of v3 below
-    // it, one by one: Clang's __builtin_cpu_supports knows no level names.
     __builtin_cpu_init();
-    const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+#if defined(__clang__)
+    // Clang's __builtin_cpu_supports knows no level names: the features of
+    // x86-64-v3 and v4 that it knows (the others come with them in every
+    // CPU made: F16C, LZCNT, MOVBE).
+    const bool v3 = __builtin_cpu_supports("avx") && __builtin_cpu_supports("avx2") &&
+                    __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
                     __builtin_cpu_supports("bmi2");
     const bool v4 = v3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
                     __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
                     __builtin_cpu_supports("avx512vl");
-    return v4 ? VectorPath::wide : VectorPath::narrow;
+#else
+    const bool v3 = __builtin_cpu_supports("x86-64-v3") != 0;
+    const bool v4 = __builtin_cpu_supports("x86-64-v4") != 0;
+#endif
+    return v4 ? VectorPath::wide : v3 ? VectorPath::narrow : VectorPath::scalar;
 #else
     return VectorPath::scalar;
 #endif

@@ -3,9 +3,9 @@
 namespace gfx::grade {
 
 enum class VectorPath {
-    scalar,  // one lane at a time: portable; the only path off x86-64 or with GFX_METRICS_SCALAR
-    narrow,  // 8-float vectors (x86-64-v3 with FMA, or two SSE ops each on the baseline)
-    wide,    // 16-float vectors (AVX-512, x86-64-v4)
+    scalar,  // one lane at a time: portable; off x86-64, with GFX_METRICS_SCALAR, before AVX2
+    narrow,  // 8-float vectors (x86-64-v3: AVX2 with FMA)
+    wide,    // 16-float vectors (x86-64-v4: AVX-512)
 };
 
 // The widest path that this build and CPU have, lowered to detail::widest_path.
