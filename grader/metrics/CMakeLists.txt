@@ -8,7 +8,7 @@ target_include_directories(gfx_metrics PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(gfx_metrics PUBLIC gfx::framework PRIVATE fmt::fmt)
 gfx_target_warnings(gfx_metrics)
 # The loops' code (simd.h): vectors for x86-64 (16-float AVX-512 and 8-float
-# clones, picked at run time from the CPU) or one lane at a time, the
+# AVX2, picked at run time from the CPU) or one lane at a time, the
 # portable scalar path that other CPUs always get. ON builds only the scalar
 # path on x86-64 too (the CI leg that checks it: preset `scalar`).
 option(GFX_METRICS_SCALAR "Build the image metrics' portable scalar path only" OFF)
