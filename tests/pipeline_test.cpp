@@ -11,6 +11,8 @@ TEST_CASE("pipeline: the solution is not built here (a student release)", "[pipe
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <new>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -22,6 +24,7 @@ TEST_CASE("pipeline: the solution is not built here (a student release)", "[pipe
 #include "pipeline.h"
 #include "programs.h"
 #include "scenes.h"
+#include "sweep.h"
 #include "textures.h"
 
 #if GFX_LSAN_MESA_SUPPRESSIONS
@@ -37,6 +40,26 @@ extern "C" const char* __lsan_default_suppressions() {
 #include "metrics/compare.h"
 #define PIPELINE_HAVE_METRICS 1
 #endif
+
+// GCC 12 sees the replaced operator delete's free() inlined into the
+// standard allocator and takes it for a mismatch with operator new; both are
+// the malloc pair below.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+// Counts operator new calls while `counting` is set: the pipeline must
+// allocate nothing per vertex, triangle or fragment.
+namespace {
+bool counting = false;
+long allocations = 0;
+}  // namespace
+
+void* operator new(std::size_t size) {
+    if (counting) ++allocations;
+    if (void* p = std::malloc(size ? size : 1)) return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -202,6 +225,54 @@ TEST_CASE("pipeline: attributes are perspective-correct", "[pipeline]") {
     CHECK(fp.worst < 2e-3);
 }
 
+TEST_CASE("pipeline: drawing allocates nothing per vertex, triangle or fragment", "[pipeline]") {
+    // Every shading mode on the Balls with back faces culled and a mesh
+    // crossing the near plane (the cube from inside): begin/vertex/end, the
+    // clipper, the rasterizer and the programs allocate nothing.
+    for (const char* scene : {"balls", "cube"})
+        for (const Shading& s : all_shadings()) {
+            gfx::Params params;
+            params.set("shading", s.name);
+            params.set("filter", "trilinear");
+            if (std::string(scene) == "cube") params.set("view", "inside");
+            else params.set("cull", "true");
+            const SceneSetup setup = build_scene(scene, params, 64, 48);
+            SoftwareRenderer r(setup, 64, 48);
+            r.draw();  // first use: the mipmaps
+            FrameBuffer fb(64, 48);
+            auto vp = make_vertex_program(s.vertex_program);
+            auto fp = make_fragment_program(s.fragment_program);
+            std::vector<std::unique_ptr<Texture>> textures;
+            for (const gfx::ImageRgba8& img : setup.textures) textures.push_back(std::make_unique<Texture>(img, setup.filter));
+            for (auto& t : textures) (void)t->levels();
+            const Texture env(setup.environment.empty() ? gfx::ImageRgba8(1, 1) : setup.environment, Texture::Filter::bilinear);
+            const Texture nmap(setup.normal_map.empty() ? gfx::ImageRgba8(1, 1) : setup.normal_map, Texture::Filter::bilinear);
+            Pipeline p(fb);
+            p.set_projection(setup.camera.projection(64.0f / 48.0f));
+            p.set_lights(setup.lights);
+            p.set_cull_back_faces(setup.cull_back_faces);
+            p.set_programs(*vp, *fp);
+            p.set_textures(textures.empty() ? nullptr : textures[0].get(), &env, &nmap);
+            const DrawItem& item = setup.items[0];
+            p.set_modelview(setup.camera.view() * item.model);
+            allocations = 0;
+            counting = true;
+            p.begin(Primitive::triangles);
+            for (const std::uint32_t i : item.mesh.indices) {
+                VertexInput in;
+                in.position = item.mesh.positions[i];
+                in.normal = item.mesh.normals[i];
+                in.uv = item.mesh.has_uvs() ? item.mesh.uvs[i] : glm::vec2(0.0f);
+                p.vertex(in);
+            }
+            p.end();
+            counting = false;
+            INFO(scene << " " << s.name);
+            CHECK(p.stats().fragments > 0);
+            CHECK(allocations == 0);
+        }
+}
+
 TEST_CASE("pipeline: nearest and bilinear lookups", "[pipeline]") {
     // 2 x 2 texels, bottom row first: black, red / green, white.
     const gfx::ImageRgba8 img = image_of(2, 2, {{0, 0, 0, 255}, {255, 0, 0, 255}, {0, 255, 0, 255}, {255, 255, 255, 255}});
@@ -301,17 +372,6 @@ TEST_CASE("pipeline: every scene renders without NaN in every mode", "[pipeline]
 }
 
 #ifdef PIPELINE_HAVE_METRICS
-namespace {
-gfx::ImageRgbF to_float(const gfx::ImageRgba8& img) {
-    gfx::ImageRgbF out(img.width(), img.height());
-    for (std::size_t i = 0; i < img.pixels().size(); ++i) {
-        const gfx::Rgba8 p = img.pixels()[i];
-        out.pixels()[i] = {gfx::from_unorm8(p.r), gfx::from_unorm8(p.g), gfx::from_unorm8(p.b)};
-    }
-    return out;
-}
-}  // namespace
-
 // The bounds: measured agreement (README.md, "OpenGL beside it") is 53 dB or
 // more and mean FLIP 0.003 or less on these scenes, identical images for the
 // triangle; the bounds leave room for another Mesa version.
@@ -351,7 +411,7 @@ TEST_CASE("pipeline: the solution and OpenGL agree", "[pipeline][opengl]") {
         const gfx::ImageRgba8 sw = render_software(setup, w, h);
         gfx::grade::CompareOptions options;
         options.tolerance = 1;
-        const gfx::grade::Metrics m = gfx::grade::compare_images(to_float(sw), to_float(gl), options);
+        const gfx::grade::Metrics m = gfx::grade::compare_images(to_float_image(sw), to_float_image(gl), options);
         // Reported on every run (ctest -V shows it).
         std::printf("pipeline vs OpenGL: %-8s %-8s %-8s PSNR %6.2f dB  mean FLIP %.4f  max %3.0f  over 1: %.4f%%\n",
                     s.scene, s.shading, s.filter, m.psnr, m.flip_mean, m.max_error, 100.0 * m.fail_share);

@@ -146,17 +146,22 @@ struct OpenGlRenderer::Impl {
         }
     }
 
+    // Throws with the info log when a shader's or program's status is false.
+    template <class GetIv, class GetLog>
+    void check_status(GLuint id, GLenum status, GetIv get_iv, GetLog get_log, const char* what) {
+        GLint ok = 0;
+        get_iv(id, status, &ok);
+        if (ok) return;
+        char log[2048] = {};
+        get_log(id, sizeof log, nullptr, log);
+        throw std::runtime_error(std::string("pipeline OpenGL: ") + what + ": " + log);
+    }
+
     GLuint compile(GLenum type, const char* source) {
         const GLuint sh = f.CreateShader(type);
         f.ShaderSource(sh, 1, &source, nullptr);
         f.CompileShader(sh);
-        GLint ok = 0;
-        f.GetShaderiv(sh, GL_COMPILE_STATUS, &ok);
-        if (!ok) {
-            char log[2048] = {};
-            f.GetShaderInfoLog(sh, sizeof log, nullptr, log);
-            throw std::runtime_error(std::string("pipeline OpenGL: shader does not compile: ") + log);
-        }
+        check_status(sh, GL_COMPILE_STATUS, f.GetShaderiv, f.GetShaderInfoLog, "shader does not compile");
         return sh;
     }
 
@@ -172,13 +177,7 @@ struct OpenGlRenderer::Impl {
         f.LinkProgram(program);
         f.DeleteShader(vs);
         f.DeleteShader(fs);
-        GLint ok = 0;
-        f.GetProgramiv(program, GL_LINK_STATUS, &ok);
-        if (!ok) {
-            char log[2048] = {};
-            f.GetProgramInfoLog(program, sizeof log, nullptr, log);
-            throw std::runtime_error(std::string("pipeline OpenGL: program does not link: ") + log);
-        }
+        check_status(program, GL_LINK_STATUS, f.GetProgramiv, f.GetProgramInfoLog, "program does not link");
         // Static buffers: position, colour, normal per index (unindexed, as
         // the software pipeline runs the vertex program per index too).
         for (const DrawItem& item : setup.items) {

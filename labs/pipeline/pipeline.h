@@ -88,9 +88,11 @@ class FrameBuffer {
     int height() const { return height_; }
 
     void clear(const glm::vec3& color, float depth = 1.0f);
-    // Writes window pixel (x, y), y up; rounds each channel once.
+    // Writes window pixel (x, y), y up; rounds each channel once
+    // (gfx::to_unorm8), alpha opaque.
     void set_color(int x, int y, const glm::vec3& color) {
-        image_.pixels()[index(x, y)] = gfx::to_rgba8(glm::vec4(color, 1.0f));
+        image_.pixels()[index(x, y)] = {gfx::to_unorm8(color.r), gfx::to_unorm8(color.g),
+                                        gfx::to_unorm8(color.b), 255};
     }
     float depth(int x, int y) const { return depth_[index(x, y)]; }
     void set_depth(int x, int y, float z) { depth_[index(x, y)] = z; }

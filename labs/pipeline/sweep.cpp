@@ -11,9 +11,7 @@
 
 namespace pipeline {
 
-namespace {
-
-gfx::ImageRgbF to_float(const gfx::ImageRgba8& img) {
+gfx::ImageRgbF to_float_image(const gfx::ImageRgba8& img) {
     gfx::ImageRgbF out(img.width(), img.height());
     for (std::size_t i = 0; i < img.pixels().size(); ++i) {
         const gfx::Rgba8 p = img.pixels()[i];
@@ -21,6 +19,8 @@ gfx::ImageRgbF to_float(const gfx::ImageRgba8& img) {
     }
     return out;
 }
+
+namespace {
 
 // The mean of each k x k block: the supersampled reference down to the frame.
 gfx::ImageRgbF box_down(const gfx::ImageRgbF& big, int k) {
@@ -62,7 +62,7 @@ Measured render(const std::string& scene, const gfx::Params& params, int w, int 
     SoftwareRenderer r(setup, w, h);
     Measured m;
     m.ms = median_cpu_ms([&] { r.draw(); }, runs);
-    m.image = to_float(r.draw());
+    m.image = to_float_image(r.draw());
     return m;
 }
 

@@ -17,4 +17,7 @@ namespace pipeline {
 
 gfx::SweepTable run_sweep(const gfx::LabApp::SweepRequest& request);
 
+// An 8-bit frame as float RGB (each channel q / 255), for the metrics.
+gfx::ImageRgbF to_float_image(const gfx::ImageRgba8& image);
+
 }  // namespace pipeline

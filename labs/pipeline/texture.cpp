@@ -75,10 +75,12 @@ int Texture::levels() const {
     return static_cast<int>(levels_.size());
 }
 int Texture::level_width(int level) const {
+    if (level <= 0) return width_;  // no pyramid for a texture that never minifies
     build_mipmaps();
     return levels_[static_cast<std::size_t>(std::clamp(level, 0, levels() - 1))].width;
 }
 int Texture::level_height(int level) const {
+    if (level <= 0) return height_;
     build_mipmaps();
     return levels_[static_cast<std::size_t>(std::clamp(level, 0, levels() - 1))].height;
 }

@@ -83,14 +83,12 @@ class ColorZBufferFP : public FragmentProgram {
     }
 };
 
-class TexturedSmoothShadedVP : public VertexProgram {
+// SmoothShadedVP's attributes, and the uv after them.
+class TexturedSmoothShadedVP : public SmoothShadedVP {
   public:
     int attribute_count() const override { return 5; }
     void vertex(const VertexInput& in, Vertex& out) const override {
-        out.position = clip_position(in.position);
-        const glm::vec3 c = blinn_phong(*uniforms, eye_position(in.position),
-                                        eye_direction(in.normal), in.color);
-        write3(out, slot::color, glm::clamp(c, 0.0f, 1.0f));
+        SmoothShadedVP::vertex(in, out);
         write2(out, slot::uv, in.uv);
     }
 };
@@ -133,14 +131,12 @@ class PhongShadedFP : public FragmentProgram {
     }
 };
 
-class TexturedFragmentShadedVP : public VertexProgram {
+// FragmentShadedVP's attributes, and the uv after them.
+class TexturedFragmentShadedVP : public FragmentShadedVP {
   public:
     int attribute_count() const override { return 11; }
     void vertex(const VertexInput& in, Vertex& out) const override {
-        out.position = clip_position(in.position);
-        write3(out, slot::color, in.color);
-        write3(out, slot::normal, eye_direction(in.normal));
-        write3(out, slot::position, eye_position(in.position));
+        FragmentShadedVP::vertex(in, out);
         write2(out, slot::textured_uv, in.uv);
     }
 };
@@ -179,15 +175,12 @@ class ReflectionMapFP : public FragmentProgram {
 
 // ---- normal mapping (extra) -------------------------------------------------
 
-class NormalMappedVP : public VertexProgram {
+// TexturedFragmentShadedVP's attributes, and the tangent frame after them.
+class NormalMappedVP : public TexturedFragmentShadedVP {
   public:
     int attribute_count() const override { return 15; }
     void vertex(const VertexInput& in, Vertex& out) const override {
-        out.position = clip_position(in.position);
-        write3(out, slot::color, in.color);
-        write3(out, slot::normal, eye_direction(in.normal));
-        write3(out, slot::position, eye_position(in.position));
-        write2(out, slot::textured_uv, in.uv);
+        TexturedFragmentShadedVP::vertex(in, out);
         write3(out, slot::tangent, eye_direction(glm::vec3(in.tangent)));
         out.attributes[slot::handedness] = in.tangent.w;
     }
