@@ -41,9 +41,11 @@ include(gfx_warnings)
 include(gfx_dependencies)
 include(gfx_lab)
 
-add_subdirectory(framework)
 file(GLOB _gfx_lab_dirs LIST_DIRECTORIES true "${GFX_LABS_ROOT}/*")
 list(SORT _gfx_lab_dirs)
+include(gfx_cuda)  # after the lab list: CUDA only where a lab being built has CUDA code
+
+add_subdirectory(framework)
 foreach(_dir IN LISTS _gfx_lab_dirs)
     get_filename_component(_lab "${_dir}" NAME)
     if(EXISTS "${_dir}/CMakeLists.txt" AND (NOT GFX_LABS OR _lab IN_LIST GFX_LABS))

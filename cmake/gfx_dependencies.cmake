@@ -38,11 +38,4 @@ if(NOT GFX_HAVE_OSMESA AND NOT GFX_HAVE_EGL)
 elseif(NOT GFX_HAVE_OSMESA)
     list(APPEND GFX_LEFT_OUT "OSMesa (not found; headless OpenGL uses EGL surfaceless instead)")
 endif()
-
-include(CheckLanguage)
-check_language(CUDA)
-if(CMAKE_CUDA_COMPILER)
-    set(GFX_CUDA_AVAILABLE ON)
-else()
-    set(GFX_CUDA_AVAILABLE OFF)
-endif()
+# CUDA: cmake/gfx_cuda.cmake, only where a lab with CUDA code is built.

@@ -44,6 +44,11 @@ function(gfx_add_lab)
                 message(FATAL_ERROR "gfxlabs: ${target}: student file ${from}/${file} is missing")
             endif()
             configure_file("${from}/${file}" "${copy_dir}/${file}" COPYONLY)
+            # CUDA files only where CUDA is enabled (cmake/gfx_cuda.cmake); the
+            # CPU path builds without them.
+            if(file MATCHES "\\.cu$" AND NOT GFX_HAVE_CUDA)
+                continue()
+            endif()
             if(file MATCHES "\\.(c|cc|cpp|cu)$")
                 list(APPEND student_sources "${copy_dir}/${file}")
             endif()
