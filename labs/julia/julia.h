@@ -73,9 +73,11 @@ JULIA_HD inline float distance_estimate(Quat z, const Fractal& f) {
 JULIA_HD inline void volume_coalesced(const ThreadIndex& t, const Fractal& f, const VolumeGrid& g, float* out) {
     // TODO julia.volume: x, y, z from the block and thread indices as above,
     // the bounds check, and one estimate per thread into out[x + nx (y + ny z)].
-    // Stub: writes nothing (the volume keeps whatever it held).
+    // Stub: the first thread writes the first sample; every other sample keeps
+    // whatever the memory held.
     GFX_TODO("julia.volume");
-    (void)t, (void)f, (void)g, (void)out;
+    if (t.block.x == 0 && t.block.y == 0 && t.block.z == 0 && t.thread.x == 0 && t.thread.y == 0 && t.thread.z == 0)
+        out[0] = distance_estimate(pos_to_quat(grid_point(0, 0, 0, g), f.slice), f);
 }
 
 // julia.volume_strided: the same values into the same layout, but with the
@@ -85,8 +87,10 @@ JULIA_HD inline void volume_coalesced(const ThreadIndex& t, const Fractal& f, co
 JULIA_HD inline void volume_strided(const ThreadIndex& t, const Fractal& f, const VolumeGrid& g, float* out) {
     // TODO julia.volume_strided: z from the thread's x index, y from its y,
     // x from its z; the same bounds check and the same write as volume_coalesced.
+    // Stub: as volume_coalesced's, the first sample alone.
     GFX_TODO("julia.volume_strided");
-    (void)t, (void)f, (void)g, (void)out;
+    if (t.block.x == 0 && t.block.y == 0 && t.block.z == 0 && t.thread.x == 0 && t.thread.y == 0 && t.thread.z == 0)
+        out[0] = distance_estimate(pos_to_quat(grid_point(0, 0, 0, g), f.slice), f);
 }
 
 // julia.volume_lookup: the distance field stored in the volume. A point p of
@@ -115,10 +119,12 @@ struct VolumeField {
 template <class Field>
 JULIA_HD Hit march(const Field& field, const Ray& ray, float t_enter, float t_exit, const MarchSettings& m) {
     // TODO julia.march: sphere tracing as specified above.
-    // Stub: a hit where the ray enters the box (the box's faces show).
+    // Stub: one sample where the ray enters the box, taken as a hit (the box's faces show).
     GFX_TODO("julia.march");
-    (void)field, (void)t_exit, (void)m;
-    return Hit{true, t_enter, ray.origin + t_enter * ray.dir, 0};
+    (void)t_exit, (void)m;
+    const Vec3 p = ray.origin + t_enter * ray.dir;
+    (void)field(p);
+    return Hit{true, t_enter, p, 0};
 }
 
 // julia.normal: the surface normal at p, the normalised gradient of the field
@@ -129,9 +135,11 @@ JULIA_HD Hit march(const Field& field, const Ray& ray, float t_enter, float t_ex
 template <class Field>
 JULIA_HD Vec3 estimate_normal(const Field& field, Vec3 p, float h) {
     // TODO julia.normal: the six samples and the normalised difference.
-    // Stub: a zero normal (the given code then faces it towards the camera).
+    // Stub: one sample at p, and a zero normal (the given code then faces it
+    // towards the camera).
     GFX_TODO("julia.normal");
-    (void)field, (void)p, (void)h;
+    (void)h;
+    (void)field(p);
     return Vec3{0, 0, 0};
 }
 

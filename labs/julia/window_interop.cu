@@ -128,9 +128,7 @@ gfx::Camera orbit_camera(const gfx::Scene& scene, const gfx::RenderRequest& requ
     FrameSettings s = frame_settings(request);
     gfx::Camera cam = scene.camera.value_or(gfx::Camera{});
     cam.eye = {s.view.eye.x, s.view.eye.y, s.view.eye.z};
-    const Vec3 t = s.view.eye + s.view.forward;
     cam.target = {0, 0, 0};
-    (void)t;
     cam.fov_y_degrees = static_cast<float>(2.0 * std::atan(s.view.tan_half_fov) * 180.0 / 3.14159265358979);
     return cam;
 }
@@ -177,7 +175,8 @@ InteropRun run_interop_window(const gfx::RenderRequest& request, int frames, flo
     InteropRun run;
     for (int i = 0; i < frames; ++i) {
         r.camera = orbit.camera();
-        window.draw(renderer, frame_settings(r));
+        run.settings.push_back(frame_settings(r));
+        window.draw(renderer, run.settings.back());
         run.frames.push_back(window.read_back());
         window.present();
         glfwPollEvents();

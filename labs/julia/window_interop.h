@@ -11,6 +11,8 @@
 #include <gfx/image.h>
 #include <gfx/scene.h>
 
+#include "julia_render.h"
+
 namespace julia {
 
 // Built with CUDA and GLFW (the viewer itself still needs a display and a GPU).
@@ -26,6 +28,7 @@ int show_in_interop_window(const gfx::Scene& scene, const gfx::RenderRequest& re
 // window (glReadPixels, top row first) after it is drawn.
 struct InteropRun {
     std::vector<gfx::ImageRgba8> frames;
+    std::vector<FrameSettings> settings;  // what each frame rendered (to render it again on the CPU)
     int volume_builds = 0;
 };
 InteropRun run_interop_window(const gfx::RenderRequest& request, int frames, float yaw_step);
