@@ -59,10 +59,10 @@ pipeline::SceneSetup setup_for(const Options& o) {
     return pipeline::build_scene("balls", params, o.size, o.size);
 }
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
+// The best (smallest) of the frames: on a shared machine the frame that
+// other processes disturbed least, the nearest to the renderer's own cost
+// (bench-zbuffer reports its best run too).
+double best(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
 double process_cpu_ms() {
     timespec t{};
@@ -70,7 +70,7 @@ double process_cpu_ms() {
     return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
-// Median wall time and median CPU time (all the process's threads) of a
+// The best wall time and the best CPU time (all the process's threads) of a
 // frame. On a busy machine the CPU time is the steadier measure of work done;
 // for a single-threaded renderer the two agree on an idle one.
 struct Timing {
@@ -79,7 +79,7 @@ struct Timing {
 };
 
 template <class F>
-Timing median_ms(int frames, F&& frame) {
+Timing best_ms(int frames, F&& frame) {
     frame();  // warm-up (first-use costs: mipmaps, shader compile, page faults)
     std::vector<double> wall, cpu;
     for (int i = 0; i < frames; ++i) {
@@ -89,14 +89,14 @@ Timing median_ms(int frames, F&& frame) {
         wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         cpu.push_back(process_cpu_ms() - c0);
     }
-    return {median(wall), median(cpu)};
+    return {best(wall), best(cpu)};
 }
 
 // The OpenGL peer, in this process (a child: see main).
 int run_peer(const Options& o, const char* name) {
     const pipeline::SceneSetup setup = setup_for(o);
     pipeline::OpenGlRenderer gl(setup, o.size, o.size);
-    const Timing t = median_ms(o.frames, [&] {
+    const Timing t = best_ms(o.frames, [&] {
         gl.draw();
         gl.finish();
     });
@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
 
     const pipeline::SceneSetup setup = setup_for(o);
     pipeline::SoftwareRenderer software(setup, o.size, o.size);
-    const Timing t = median_ms(o.frames, [&] { software.draw(); });
+    const Timing t = best_ms(o.frames, [&] { software.draw(); });
     const double sw_ms = t.wall_ms;
     const pipeline::PipelineStats& stats = software.stats();
     nlohmann::json sw{{"renderer", "software (solution, 1 thread)"}, {"ms", sw_ms}, {"cpu_ms", t.cpu_ms},

@@ -135,8 +135,9 @@ void uv_from_xy(gfx::Mesh& m) {
 }  // namespace
 
 std::vector<DrawItem> make_balls(int segments) {
-    if (segments < 4 || segments > 4096)
-        throw gfx::InputError("--param segments: expected 4 to 4096");
+    // 2048 (the sweep's finest, 8 million triangles) renders in seconds; more would not.
+    if (segments < 4 || segments > 2048)
+        throw gfx::InputError("--param segments: expected 4 to 2048");
     std::vector<DrawItem> items(2);
     const glm::vec3 colors[2] = {{0.9f, 0.45f, 0.15f}, {0.15f, 0.55f, 0.8f}};
     const glm::vec3 centres[2] = {{-1.05f, 0.0f, 0.0f}, {1.05f, 0.0f, -0.4f}};
