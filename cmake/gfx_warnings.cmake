@@ -16,7 +16,7 @@ endif()
 
 option(GFX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(GFX_SANITIZE)
-    add_compile_options($<$<COMPILE_LANGUAGE:C,CXX>:-fsanitize=address,undefined;-fno-omit-frame-pointer;-fno-sanitize-recover=undefined>)
+    add_compile_options("$<$<COMPILE_LANGUAGE:C,CXX>:-fsanitize=address,undefined;-fno-omit-frame-pointer;-fno-sanitize-recover=undefined>")
     # The sanitizers' instrumentation makes GCC 12 see "maybe uninitialized"
     # members inside libstdc++'s <regex> and <functional>: false positives in
     # code we do not own, which -Werror would turn into a failed build.
