@@ -6,7 +6,7 @@
 namespace julia {
 
 bool gpu_available(std::string* why) {
-    if (why) *why = "this build has no CUDA (nvcc was not found when it was configured)";
+    if (why) *why = "this build has no CUDA path (configured without nvcc, or with GFX_CUDA=OFF)";
     return false;
 }
 
