@@ -51,6 +51,11 @@ legs_test() {
         ctest --preset "$preset" -j "$jobs" -R "$regex"
     done
 }
+if [[ ${GFX_TEST_STAGE:-} == legs ]]; then  # GFX_TEST_STAGE=legs tools/test.sh: these alone
+    legs_build
+    legs_test
+    exit
+fi
 # ---- end of the portability legs -------------------------------------------
 
 if [[ ${GFX_TEST_STAGE:-} == asan-build ]]; then  # the background build below

@@ -231,8 +231,11 @@ void write_sweep(const std::filesystem::path& dir, const SweepTable& table) {
                          (ec ? " (" + ec.message() + ")" : std::string()));
     const std::pair<const char*, std::string> files[] = {
         {"sweep.csv", sweep_csv(table)}, {"sweep.md", sweep_markdown(table)}, {"sweep.svg", sweep_svg(table)}};
-    for (const auto& [name, text] : files) {
-        std::filesystem::path path = dir / name;
+    // A pair rather than a structured binding: Clang 14 cannot capture
+    // bindings in a lambda (a C++20 rule it does not implement yet).
+    for (const auto& file : files) {
+        const std::string& text = file.second;
+        std::filesystem::path path = dir / file.first;
         write_atomically(path, [&](const std::filesystem::path& tmp) {
             std::ofstream f(tmp, std::ios::binary);
             f << text;
