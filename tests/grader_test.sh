@@ -8,7 +8,7 @@ chmod 755 "$tmp"  # the sandbox runs as an unprivileged uid
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 fixture=(--labs-root "$src/tests/fixture_lab/labs" --solutions "$src/tests/fixture_lab/solutions" --work "$work")
-json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); $1" "$2"; }
+json() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); $1" "${@:2}"; }
 
 # A copy of the fixture solution with one function wrong.
 one_wrong() {
@@ -149,12 +149,48 @@ for toml in (src / "labs").glob("*/lab.toml"):
             m = rel / "assets/reference" / lab / "MANIFEST.json"
             assert not m.exists() or name not in json.loads(m.read_text())["cases"], name
 PY
-    # The release builds (student variants only) and grades against its goldens.
-    cmake -S "$tmp/release" -B "$tmp/release-build" -G Ninja -DGFX_BUILD_TESTS=OFF >"$tmp/log" 2>&1 || { tail -30 "$tmp/log"; fail "the release does not configure"; }
-    cmake --build "$tmp/release-build" -j 2 --target gfx-grade >"$tmp/log" 2>&1 || { tail -30 "$tmp/log"; fail "the release does not build"; }
-    "$tmp/release-build/bin/gfx-grade" grade --work "$tmp/release-work" --out "$tmp/rout" >"$tmp/log" 2>&1
+    # What the release does not change needs no second build: its build files,
+    # framework and grader are the repository's own, and so is every file that
+    # the repository's build compiled gfx-grade and the framework from (a
+    # header outside those folders included), so they compile as they did.
+    python3 - "$src" "$tmp/release" "$(dirname "$(dirname "$grader")")" <<'PY' || fail "the release changed or lacks what its grader and framework are built from"
+import filecmp, pathlib, subprocess, sys
+src, rel, build = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
+shared = ["CMakeLists.txt", "CMakePresets.json", "cmake", "framework", "grader"]
+try:
+    listed = subprocess.run(["git", "-C", str(src), "ls-files", "-z", "--cached", "--others", "--exclude-standard",
+                             "--", *shared], check=True, capture_output=True).stdout.decode().split("\0")
+    files = {f for f in listed if f and (src / f).is_file()}
+except (OSError, subprocess.CalledProcessError):  # not a git checkout
+    files = {str(p.relative_to(src)) for d in shared for p in [src / d, *(src / d).rglob("*")] if p.is_file()}
+# The compilers' record of what each object of the grader and the framework read.
+deps = subprocess.run(["ninja", "-C", str(build), "-t", "deps"], check=True, capture_output=True, text=True).stdout
+objects = 0
+reading = False
+for line in deps.splitlines():
+    if line and not line[0].isspace():
+        reading = "/gfx_framework.dir/" in line or line.startswith("grader/")
+        objects += reading
+    elif reading and line.strip():
+        p = (build / line.strip()).resolve()
+        if p.is_relative_to(src) and not p.is_relative_to(build):
+            files.add(str(p.relative_to(src)))
+assert objects >= 10, f"only {objects} objects of the grader and framework in {build}'s ninja deps"
+bad = [f for f in sorted(files) if not (rel / f).is_file() or not filecmp.cmp(src / f, rel / f, shallow=False)]
+extra = [str(p.relative_to(rel)) for d in shared for p in [rel / d, *(rel / d).rglob("*")]
+         if p.is_file() and str(p.relative_to(rel)) not in files]
+assert not bad and not extra, f"changed or missing in the release: {bad[:10]}; only in the release: {extra[:10]}"
+PY
+    # The whole release configures (its tests included, without solutions).
+    cmake -S "$tmp/release" -B "$tmp/release-build" -G Ninja >"$tmp/log" 2>&1 || { tail -30 "$tmp/log"; fail "the release does not configure"; }
+    # Its labs (given code, stubs, manifests without the hidden cases) build
+    # against the framework and grade against its goldens, every case "not attempted".
+    r=$tmp/release
+    "$grader" grade "$r/labs" --labs-root "$r/labs" --solutions "$r/solutions" --references "$r/assets/reference" \
+        --work "$work" --out "$tmp/rout" >"$tmp/log" 2>&1
     [[ $? == 1 ]] || { tail -30 "$tmp/log"; fail "grading the release's stubs did not exit 1"; }
     json 'cs=[c for l in r["labs"] for c in l["cases"]]; assert cs and all(c["verdict"]=="not attempted" for c in cs) and not any(c["hidden"] for c in cs), [(c["name"],c["verdict"]) for c in cs]' "$tmp/rout/report.json" || fail "release grading wrong"
+    json 'assert sorted(l["lab"] for l in r["labs"])==sorted(sys.argv[2].split()), r["labs"]' "$tmp/rout/report.json" "$(ls "$src/labs")" || fail "the release grading left out a lab"
     ;;
 *) fail "unknown check $check" ;;
 esac

@@ -22,7 +22,8 @@ trap cleanup EXIT
 # A TCP listener on 127.0.0.1 only, on the port of the last run if it is free
 # (the class's network fixture then stays as it was built), else on one the
 # kernel picks; it counts the connections it accepts into a file and exits by
-# itself after 15 minutes.
+# itself after 25 minutes (longer than ctest lets the test run: a busy machine once
+# outlasted 15 minutes, and the control connection below found no listener).
 start_listener() {
     local previous
     previous=$(cat "$scratch/port" 2>/dev/null)
@@ -38,7 +39,7 @@ except (OSError, ValueError, OverflowError):
 s.listen(16)
 s.settimeout(1.0)
 open(sys.argv[1], "w").write(str(s.getsockname()[1]))
-count, end = 0, time.time() + 900
+count, end = 0, time.time() + 1500
 open(sys.argv[2], "w").write("0")
 while time.time() < end:
     try:
