@@ -1,33 +1,33 @@
-# gfx-grade end to end (tests/grader_test.sh). The checks that share a work
-# folder (its prebuilt framework, solutions' build and reference cache) run one
-# at a time; the three folders below, and the robustness tests' own, let the
-# groups run beside each other.
+# gfx-grade end to end (tests/grader_test.sh). Every check grades in one work
+# folder, so that the framework is built once for all of them and each set of
+# solutions once (the grader locks the folder while it builds them, and
+# configures a build folder only once). The checks that grade the same tree
+# (the fixture's solution, say) would share its build folder too: each group
+# below runs one at a time, the groups beside each other.
 if(TARGET gfx-grade)
     set(_grade_test "${CMAKE_CURRENT_SOURCE_DIR}/grader_test.sh")
     # On the fixture lab.
-    set(_grade_work "${CMAKE_BINARY_DIR}/grade-tests-work")
+    set(_grade_work "${CMAKE_BINARY_DIR}/grade-work")
     foreach(check IN ITEMS fixture_solutions fixture_rlimits fixture_stubs fixture_one_wrong fixture_compile_error
                            fixture_missing_file fixture_golden fixture_batch bad_input)
         add_test(NAME grader.${check}
                  COMMAND bash "${_grade_test}" ${check} $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}" "${_grade_work}")
-        set_tests_properties(grader.${check} PROPERTIES TIMEOUT 600 RESOURCE_LOCK grade-work)
+        set_tests_properties(grader.${check} PROPERTIES TIMEOUT 600 RESOURCE_LOCK grade-fixture)
     endforeach()
     # On the real labs; a student release has no solutions to grade.
-    set(_labs_work "${CMAKE_BINARY_DIR}/grade-labs-work")
     set(_real_checks labs_not_attempted)
     if(EXISTS "${GFX_SOLUTIONS_ROOT}")
         list(APPEND _real_checks solutions_full bless_check)
     endif()
     foreach(check IN LISTS _real_checks)
         add_test(NAME grader.${check}
-                 COMMAND bash "${_grade_test}" ${check} $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}" "${_labs_work}")
-        set_tests_properties(grader.${check} PROPERTIES TIMEOUT 1200 RESOURCE_LOCK grade-labs-work)
+                 COMMAND bash "${_grade_test}" ${check} $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}" "${_grade_work}")
+        set_tests_properties(grader.${check} PROPERTIES TIMEOUT 1200 RESOURCE_LOCK grade-labs)
     endforeach()
-    # The release grades itself in a work folder of its own, in its temporary folder.
+    # The release: its labs graded from its temporary folder, beside the others.
     if(EXISTS "${GFX_SOLUTIONS_ROOT}")
         add_test(NAME grader.release
-                 COMMAND bash "${_grade_test}" release $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}"
-                         "${CMAKE_BINARY_DIR}/grade-release-work")
+                 COMMAND bash "${_grade_test}" release $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}" "${_grade_work}")
         set_tests_properties(grader.release PROPERTIES TIMEOUT 1200)
     endif()
     # COST, about the seconds each takes on two cores: a fresh build folder has

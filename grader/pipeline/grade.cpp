@@ -6,9 +6,15 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <set>
@@ -159,6 +165,49 @@ std::mutex& build_mutex() {
     return m;
 }
 
+// The one-time builds (framework, solutions) are trusted and run before any
+// case: on every core, whatever -j the cases or a batch's submissions use.
+std::string one_time_build_jobs() {
+    return std::to_string(std::max(2u, std::thread::hardware_concurrency()));
+}
+
+// Holds an exclusive flock(2) on a file of the work folder: grader processes
+// that share one (ctest's grader tests, a batch's shards on one machine) then
+// build its framework and solutions once, one after the other, instead of
+// running CMake and ninja in the same folder at once. build_mutex does the
+// same between the threads of one process.
+class WorkFolderLock {
+public:
+    explicit WorkFolderLock(const fs::path& file) {
+        fs::create_directories(file.parent_path());
+        fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        if (fd_ < 0) throw InputError(file.string() + ": cannot be opened (" + std::strerror(errno) + ")");
+        while (::flock(fd_, LOCK_EX) != 0)
+            if (errno != EINTR) throw InputError(file.string() + ": cannot be locked (" + std::strerror(errno) + ")");
+    }
+    ~WorkFolderLock() { ::close(fd_); }
+    WorkFolderLock(const WorkFolderLock&) = delete;
+    WorkFolderLock& operator=(const WorkFolderLock&) = delete;
+
+private:
+    int fd_ = -1;
+};
+
+// Configures DIR with COMMAND unless its last configure was the same command:
+// the build (ninja) re-runs CMake by itself when a CMake input changed, so
+// configuring again would only repeat the checks.
+ProcessResult configure_unless_done(const std::vector<std::string>& command, const fs::path& dir) {
+    std::string text;
+    for (const std::string& a : command) text += a + "\n";
+    const fs::path stamp = dir / "gfx-grade-configure.txt";
+    std::error_code ec;
+    if (fs::exists(dir / "build.ninja", ec) && try_read_file(stamp) == text) return {0, false, ""};
+    fs::remove(stamp, ec);
+    ProcessResult conf = run_process(command, {}, 600);
+    if (conf.exit_code == 0) write_file_atomic(stamp, text);
+    return conf;
+}
+
 // The framework, compiled once per grader work folder from the grader's own
 // copy; every submission links it, so a submission compiles only its lab.
 fs::path prebuilt_framework(const GradeOptions& o) {
@@ -167,9 +216,14 @@ fs::path prebuilt_framework(const GradeOptions& o) {
     auto it = built.find(o.work_root.string());
     if (it != built.end()) return it->second;
     fs::path dir = o.work_root / "framework";
-    ProcessResult conf = run_process(configure_command(o, dir, o.labs_root, false, {}), {}, 600);
+    WorkFolderLock folder_lock(o.work_root / "framework.lock");
+    // No labs (GFX_LABS=none): the same configure whichever labs are graded,
+    // so that graders of other labs sharing the folder do not redo it.
+    GradeOptions no_labs = o;
+    no_labs.labs_root = o.repo / "labs";
+    ProcessResult conf = configure_unless_done(configure_command(no_labs, dir, no_labs.labs_root, false, {}), dir);
     if (conf.exit_code != 0) throw InputError("configuring the framework failed:\n" + tail(conf.output, 4000));
-    ProcessResult b = run_process({"cmake", "--build", dir.string(), "-j", std::to_string(o.build_jobs), "--target", "gfx_framework"}, {}, 1800);
+    ProcessResult b = run_process({"cmake", "--build", dir.string(), "-j", one_time_build_jobs(), "--target", "gfx_framework"}, {}, 1800);
     if (b.exit_code != 0) throw InputError("building the framework failed:\n" + tail(b.output, 4000));
     fs::path lib = dir / "framework" / "libgfx_framework.a";
     built[o.work_root.string()] = lib;
@@ -212,14 +266,19 @@ fs::path build_solutions(const GradeOptions& o, const std::vector<std::string>& 
     fs::path framework = prebuilt_framework(o);
     std::lock_guard lock(build_mutex());
     static std::set<std::string> built;  // work folder + labs: once per run
-    std::string key = o.work_root.string();
-    for (const std::string& l : labs) key += ";" + l;
-    fs::path dir = o.work_root / "solutions";
+    // A build folder per labs, solutions and lab selection: graders that share
+    // the work folder with others (the fixture lab's, the real labs') never
+    // reconfigure one another's solutions, nor rebuild a binary in use.
+    std::string what = o.labs_root.string() + "\n" + o.solutions_root.string();
+    for (const std::string& l : labs) what += "\n" + l;
+    fs::path dir = o.work_root / "solutions" / sha256_hex(what).substr(0, 12);
+    std::string key = o.work_root.string() + "\n" + what;
     if (built.count(key)) return dir / "build" / "bin";
+    WorkFolderLock folder_lock(dir.string() + ".lock");
     fs::create_directories(dir);
-    ProcessResult conf = run_process(configure_command(o, dir / "build", o.labs_root, true, labs, framework), {}, 600);
+    ProcessResult conf = configure_unless_done(configure_command(o, dir / "build", o.labs_root, true, labs, framework), dir / "build");
     if (conf.exit_code != 0) throw InputError("configuring the solutions failed:\n" + tail(conf.output, 4000));
-    std::vector<std::string> build{"cmake", "--build", (dir / "build").string(), "-j", std::to_string(o.build_jobs), "--target"};
+    std::vector<std::string> build{"cmake", "--build", (dir / "build").string(), "-j", one_time_build_jobs(), "--target"};
     for (const std::string& lab : labs) build.push_back("solution-" + lab);
     ProcessResult b = run_process(build, {}, 1800);
     if (b.exit_code != 0) throw InputError("building the solutions failed:\n" + tail(b.output, 4000));
