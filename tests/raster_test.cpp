@@ -501,3 +501,46 @@ TEST_CASE("the rasterizer allocates nothing per triangle") {
     CHECK(allocations == before);
     CHECK(emitted > 10000);
 }
+
+TEST_CASE("tile by tile: the same fragments, in the same order per pixel") {
+    // Random triangles (some off screen, some huge) drawn in order and through
+    // TileBins with tiles of 16: every pixel receives the same sequence of
+    // (triangle, attribute) fragments, bit for bit.
+    gfx::Pcg32 rng(21);
+    const int w = 70, h = 45;
+    std::vector<std::array<V, 3>> tris;
+    for (int i = 0; i < 400; ++i) {
+        const double s = i % 50 == 0 ? 1e6 : 25.0;
+        auto r = [&](double lo, double hi) {
+            return static_cast<double>(rng.uniform(float(lo), float(hi)));
+        };
+        const double cx = r(-10, w + 10), cy = r(-10, h + 10);
+        tris.push_back({vtx(cx + s * r(-1, 1), cy + s * r(-1, 1), rng.next_float()),
+                        vtx(cx + s * r(-1, 1), cy + s * r(-1, 1), rng.next_float()),
+                        vtx(cx + s * r(-1, 1), cy + s * r(-1, 1), rng.next_float())});
+    }
+    using Seq = std::vector<std::vector<std::pair<std::uint32_t, float>>>;
+    Seq in_order(static_cast<std::size_t>(w * h)), tiled(static_cast<std::size_t>(w * h));
+    for (std::uint32_t i = 0; i < tris.size(); ++i)
+        gfx::rasterize(tris[i][0], tris[i][1], tris[i][2], w, h,
+                       [&](int x, int y, const Scalar& s) {
+                           in_order[static_cast<std::size_t>(y * w + x)].push_back({i, s.v});
+                       });
+    gfx::TileBins bins(w, h, 16);
+    for (std::uint32_t i = 0; i < tris.size(); ++i) bins.add(i, tris[i][0], tris[i][1], tris[i][2]);
+    int tiles = 0;
+    bins.for_each_tile([&](const gfx::PixelRect& tile, const std::vector<std::uint32_t>& list) {
+        ++tiles;
+        for (const std::uint32_t i : list)
+            gfx::rasterize(
+                tris[i][0], tris[i][1], tris[i][2], tile, [&](int x, int y, const Scalar& s) {
+                    REQUIRE((x >= tile.x0 && x < tile.x1 && y >= tile.y0 && y < tile.y1));
+                    tiled[static_cast<std::size_t>(y * w + x)].push_back({i, s.v});
+                });
+    });
+    CHECK(tiles == 5 * 3);
+    CHECK(tiled == in_order);
+    std::size_t fragments = 0;
+    for (const auto& p : in_order) fragments += p.size();
+    CHECK(fragments > 20000);
+}

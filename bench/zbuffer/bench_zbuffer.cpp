@@ -1,18 +1,23 @@
-// bench-zbuffer: triangles and fragments per second of the zbuffer lab's
-// solution (given rasterizer plus the solution's depth interpolation and
-// test) on the soup scene, best of several runs.
+// bench-zbuffer: the zbuffer lab's soup scene (100000 interpenetrating
+// triangles at 1000x1000) drawn in one run by
+//   given     the lab's given code with the solution's functions: clear_depth,
+//             then draw (gfx::rasterize with zbuffer::interpolate for every
+//             step, write_fragment's depth test, set_color's rounding);
+//   llvmpipe  Mesa's llvmpipe on one thread, the same triangles from a static
+//             vertex buffer, GL_LESS on NDC z = -2 depth - 1 (the lab's
+//             "larger depth is nearer" turned into OpenGL's convention).
+// The repeats take turns and the fastest of each counts, in wall-clock and in
+// CPU seconds (bench/gl_peer). Prints one JSON line per way, then the ratios
+// llvmpipe seconds / given seconds (above 1: faster than llvmpipe), CPU and wall.
 //
 //   bench-zbuffer [--count N] [--size S] [--runs R] [--seed K]
-//
-// Prints one JSON line. Fragments are the pixel centres the rasterizer
-// covers (each one interpolated and depth-tested), counted in a separate pass.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 
+#include "gl_peer.h"
 #include "raster.h"
 #include "scenes.h"
 
@@ -28,6 +33,15 @@ long long parse(const char* text, const char* flag) {
     return v;
 }
 
+double differing_share(const gfx::ImageRgba8& a, const gfx::ImageRgba8& b) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.pixels().size(); ++i) {
+        const gfx::Rgba8 p = a.pixels()[i], q = b.pixels()[i];
+        n += std::abs(p.r - q.r) > 2 || std::abs(p.g - q.g) > 2 || std::abs(p.b - q.b) > 2;
+    }
+    return static_cast<double>(n) / static_cast<double>(a.pixels().size());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,10 +53,14 @@ int main(int argc, char** argv) {
             return 2;
         }
         const char* value = argv[++i];
-        if (!std::strcmp(flag, "--count")) count = parse(value, flag);
-        else if (!std::strcmp(flag, "--size")) size = std::min(parse(value, flag), 16384LL);
-        else if (!std::strcmp(flag, "--runs")) runs = parse(value, flag);
-        else if (!std::strcmp(flag, "--seed")) seed = parse(value, flag);
+        if (!std::strcmp(flag, "--count"))
+            count = parse(value, flag);
+        else if (!std::strcmp(flag, "--size"))
+            size = std::min(parse(value, flag), 16384LL);
+        else if (!std::strcmp(flag, "--runs"))
+            runs = parse(value, flag);
+        else if (!std::strcmp(flag, "--seed"))
+            seed = parse(value, flag);
         else {
             std::fprintf(stderr, "bench-zbuffer: unknown flag %s\n", flag);
             return 2;
@@ -52,25 +70,45 @@ int main(int argc, char** argv) {
     const auto tris = zbuffer::soup_triangles(w, h, static_cast<int>(count),
                                               static_cast<std::uint64_t>(seed), 0.025 * w);
     long long fragments = 0;
-    for (const zbuffer::Triangle& t : tris)
+    std::vector<gfx::bench::GlVertex> corners;
+    corners.reserve(3 * tris.size());
+    for (const zbuffer::Triangle& t : tris) {
         zbuffer::rasterize(t, w, h, [&](int, int, const zbuffer::Attributes&) { ++fragments; });
+        for (const zbuffer::Vertex& v : t.v)
+            corners.push_back({static_cast<float>(v.x), static_cast<float>(v.y),
+                               -2.0f * v.attr.depth - 1.0f, v.attr.color.r, v.attr.color.g,
+                               v.attr.color.b, v.attr.color.a});
+    }
+    gfx::bench::GlPeer gl(w, h);
+    gl.upload(corners);
+    gfx::bench::GlState state;
+    state.depth_test = true;
+    gl.draw(state);  // compiles llvmpipe's shaders, outside the timing
 
-    double best = 1e300;
-    unsigned checksum = 0;
+    gfx::bench::Seconds best, best_gl;
+    zbuffer::Framebuffer fb(w, h);
     for (long long r = 0; r < runs; ++r) {
-        zbuffer::Framebuffer fb(w, h);
-        auto start = std::chrono::steady_clock::now();
+        const gfx::bench::Stopwatch watch;
+        fb.color.fill({0, 0, 0, 255});
         zbuffer::clear_depth(fb.depth);
         zbuffer::draw(fb, tris);
-        double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        best = std::min(best, s);
-        checksum = 0;
-        for (const gfx::Rgba8& p : fb.color.pixels()) checksum = checksum * 31u + p.r + p.g + p.b;
+        best = gfx::bench::best(best, watch.elapsed());
+        best_gl = gfx::bench::best(best_gl, gl.draw(state));
     }
-    std::printf("{\"bench\":\"zbuffer.soup\",\"width\":%d,\"height\":%d,\"triangles\":%lld,"
-                "\"fragments\":%lld,\"best_s\":%.6f,\"triangles_per_s\":%.0f,"
-                "\"fragments_per_s\":%.0f,\"checksum\":%u}\n",
-                w, h, count, fragments, best, static_cast<double>(count) / best,
-                static_cast<double>(fragments) / best, checksum);
+    unsigned checksum = 0;
+    for (const gfx::Rgba8& p : fb.color.pixels()) checksum = checksum * 31u + p.r + p.g + p.b;
+    for (const auto& [way, s] :
+         {std::pair<const char*, gfx::bench::Seconds>{"given", best}, {"llvmpipe", best_gl}})
+        std::printf(
+            "{\"bench\":\"zbuffer.soup\",\"rasterizer\":\"%s\",\"width\":%d,"
+            "\"height\":%d,\"triangles\":%lld,\"fragments\":%lld,\"wall_s\":%.6f,"
+            "\"cpu_s\":%.6f,\"fragments_per_cpu_s\":%.0f}\n",
+            way, w, h, count, fragments, s.wall, s.cpu, static_cast<double>(fragments) / s.cpu);
+    std::printf(
+        "{\"bench\":\"zbuffer.soup\",\"peer\":\"%s\",\"runs\":%lld,\"checksum\":%u,"
+        "\"speed_vs_llvmpipe_cpu\":%.3f,\"speed_vs_llvmpipe_wall\":%.3f,"
+        "\"pixels_differing_from_llvmpipe\":%.5f}\n",
+        gl.describe().c_str(), runs, checksum, best_gl.cpu / best.cpu, best_gl.wall / best.wall,
+        differing_share(fb.color, gl.read_back()));
     return 0;
 }

@@ -24,16 +24,6 @@
 namespace gfx {
 namespace fs = std::filesystem;
 
-std::uint8_t to_unorm8(float v) {
-    if (!(v > 0.0f)) return 0;  // also NaN
-    if (v >= 1.0f) return 255;
-    return static_cast<std::uint8_t>(std::floor(v * 255.0f + 0.5f));
-}
-
-Rgba8 to_rgba8(const glm::vec4& c) {
-    return {to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b), to_unorm8(c.a)};
-}
-
 glm::vec4 to_vec4(const Rgba8& p) {
     return {from_unorm8(p.r), from_unorm8(p.g), from_unorm8(p.b), from_unorm8(p.a)};
 }

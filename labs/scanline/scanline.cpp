@@ -22,15 +22,13 @@
 // Window space: pixel centres at integer (x, y), x right, y UP. Canvas::put_pixel
 // takes window coordinates; the canvas does the flip to image rows.
 //
-// Which pixels (the tie rule, shared by every gfxlabs rasterizer): a triangle
-// owns the pixel centre (x, y) when
+// Which pixels (the tie rule of every gfxlabs rasterizer, docs/conventions.md):
+// a triangle owns the pixel centre (x, y) when
 //   y_low <= y < y_high   and, on that row,   x_left <= x < x_right,
 // i.e. rows    ceil(y_low)  .. ceil(y_high) - 1
-// and columns  ceil(x_left) .. ceil(x_right) - 1.
-// A centre exactly on an edge shared by two triangles then goes to exactly one
-// of them: no gap, and no pixel drawn twice (the transparency lab would blend
-// such a pixel twice). Crossings are exact doubles; never round them before
-// the ceil.
+// and columns  ceil(x_left) .. ceil(x_right) - 1,
+// so a centre on an edge shared by two triangles goes to exactly one of them.
+// Crossings are exact doubles; never round them before the ceil.
 //
 // Until you finish a task its stub draws nothing (or, for interpolate, returns
 // the first colour), so the lab always runs; a reached stub makes the lab exit

@@ -3,7 +3,9 @@
 #include <gfx/camera.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 
 #include "composite.h"
 
@@ -62,12 +64,26 @@ gfx::ImageRgba8 Framebuffer::alpha_image() const {
 }
 
 void composite_in_order(const std::vector<Triangle>& triangles, Framebuffer& fb) {
-    for (const Triangle& tri : triangles)
-        for_each_fragment(tri, fb.width(), fb.height(), [&](const Fragment& f) {
-            Pixel& px = fb.at(f.x, f.y);
-            px.rgba = over(f.rgba, px.rgba);
-            px.depth = std::max(px.depth, f.depth);  // larger depth is nearer
-        });
+    auto composite = [&](const Fragment& f) {
+        Pixel& px = fb.at(f.x, f.y);
+        px.rgba = over(f.rgba, px.rgba);
+        px.depth = std::max(px.depth, f.depth);  // larger depth is nearer
+    };
+    if (triangles.size() >= std::numeric_limits<std::uint32_t>::max()) {
+        for (const Triangle& tri : triangles)
+            for_each_fragment(tri, fb.width(), fb.height(), composite);
+        return;
+    }
+    // Tile by tile (gfx::TileBins): every pixel still composites its fragments
+    // in the triangles' order, with its tile of the framebuffer in cache.
+    gfx::TileBins bins(fb.width(), fb.height());
+    for (std::uint32_t i = 0; i < triangles.size(); ++i) {
+        const Triangle& t = triangles[i];
+        bins.add(i, t.v[0].position, t.v[1].position, t.v[2].position);
+    }
+    bins.for_each_tile([&](const gfx::PixelRect& tile, const std::vector<std::uint32_t>& list) {
+        for (const std::uint32_t i : list) for_each_fragment(triangles[i], tile, composite);
+    });
 }
 
 }  // namespace transparency

@@ -38,14 +38,14 @@ struct Fragment {
 // Depth of "no fragment here": behind everything, even the far plane.
 inline constexpr float depth_none = -std::numeric_limits<float>::infinity();
 
-// Calls emit(const Fragment&) for every pixel centre of `tri` inside the
-// width x height image, row by row from the bottom, left to right. Depth and
-// colour are interpolated linearly in window space, a + t (b - a), from the
-// corners to each row's two edge crossings and across the row. Triangles with
-// zero area or a NaN/Inf coordinate emit nothing; fragments with depth outside
-// [-1, 0] are clipped (the near and far planes).
+// Calls emit(const Fragment&) for every pixel centre of `tri` inside `clip`
+// (the image, or a tile of it), row by row from the bottom, left to right.
+// Depth and colour are interpolated linearly in window space, a + t (b - a),
+// from the corners to each row's two edge crossings and across the row.
+// Triangles with zero area or a NaN/Inf coordinate emit nothing; fragments
+// with depth outside [-1, 0] are clipped (the near and far planes).
 template <class Emit>
-void for_each_fragment(const Triangle& tri, int width, int height, Emit&& emit) {
+void for_each_fragment(const Triangle& tri, const gfx::PixelRect& clip, Emit&& emit) {
     // What is interpolated: floats only, so gfx::LerpFields does it.
     struct Varying {
         float depth;
@@ -57,11 +57,16 @@ void for_each_fragment(const Triangle& tri, int width, int height, Emit&& emit) 
         if (!std::isfinite(v.position.z)) return;
         corner[i] = {v.position.x, v.position.y, {v.position.z, v.rgba}};
     }
-    gfx::rasterize(corner[0], corner[1], corner[2], width, height,
-                   [&](int x, int y, const Varying& f) {
-                       if (!(f.depth >= -1.0f && f.depth <= 0.0f)) return;
-                       emit(Fragment{x, y, f.depth, f.rgba});
-                   });
+    gfx::rasterize(corner[0], corner[1], corner[2], clip, [&](int x, int y, const Varying& f) {
+        if (!(f.depth >= -1.0f && f.depth <= 0.0f)) return;
+        emit(Fragment{x, y, f.depth, f.rgba});
+    });
+}
+
+// The same over the whole width x height image.
+template <class Emit>
+void for_each_fragment(const Triangle& tri, int width, int height, Emit&& emit) {
+    for_each_fragment(tri, gfx::PixelRect{0, 0, width, height}, emit);
 }
 
 // A pixel of the framebuffer: its colour and the depth of what it holds.

@@ -109,13 +109,19 @@ void write_fragment(Framebuffer& fb, int x, int y, const Attributes& fragment);
 // Triangles of zero area, with a NaN or Inf coordinate or depth, draw nothing;
 // off-screen parts cost nothing.
 template <class Emit>
-void rasterize(const Triangle& tri, int width, int height, Emit&& emit) {
+void rasterize(const Triangle& tri, const gfx::PixelRect& clip, Emit&& emit) {
     for (const Vertex& v : tri.v)
         if (!std::isfinite(v.attr.depth)) return;
-    gfx::rasterize(tri.v[0], tri.v[1], tri.v[2], width, height, emit, interpolate);
+    gfx::rasterize(tri.v[0], tri.v[1], tri.v[2], clip, emit, interpolate);
+}
+template <class Emit>
+void rasterize(const Triangle& tri, int width, int height, Emit&& emit) {
+    rasterize(tri, gfx::PixelRect{0, 0, width, height}, emit);
 }
 
-// Draws triangles in order through the depth test (write_fragment).
+// Draws triangles in order through the depth test (write_fragment): every
+// pixel gets its fragments in the triangles' order. Tile by tile
+// (gfx::TileBins), so that the depth and colour being tested stay in cache.
 void draw(Framebuffer& fb, const std::vector<Triangle>& triangles);
 
 }  // namespace zbuffer

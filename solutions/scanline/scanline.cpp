@@ -14,13 +14,10 @@
 //                            edges to the row's ends, then across the row:
 //                              F(X) = F(A) + t (F(B) - F(A)),  t = (X - A) / (B - A).
 //
-// Which pixels (the tie rule, shared by every gfxlabs rasterizer): pixel centres
-// sit at integer (x, y), y up. A triangle owns the centre (x, y) when
-//   y_low <= y < y_high   and, on that row,   x_left <= x < x_right,
-// i.e. rows ceil(y_low) .. ceil(y_high) - 1 and columns ceil(x_left) ..
-// ceil(x_right) - 1. A centre exactly on a shared edge then goes to exactly one
-// of the two triangles: no gap, and no pixel drawn twice (which the
-// transparency lab would blend twice).
+// Which pixels: the tie rule of every gfxlabs rasterizer (docs/conventions.md),
+// rows ceil(y_low) .. ceil(y_high) - 1 and columns ceil(x_left) ..
+// ceil(x_right) - 1; tests/scanline_agreement_test.cpp checks that this file
+// covers exactly the pixels of the framework's gfx::rasterize.
 #include "scanline.h"
 
 #include <gfx/todo.h>

@@ -4,16 +4,15 @@
 // window-space convention (y up) is mapped to rows once, in camera.h.
 #include <algorithm>
 #include <cstdint>
-#include <stdexcept>
 #include <filesystem>
 #include <functional>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <glm/vec3.hpp>
-#include <glm/vec4.hpp>
 
 namespace gfx {
 
@@ -32,7 +31,8 @@ class Image {
   public:
     Image() = default;
     Image(int width, int height, Pixel fill = Pixel{})
-        : width_(width), height_(height),
+        : width_(width),
+          height_(height),
           pixels_(static_cast<std::size_t>(checked_area(width, height)), fill) {}
 
     int width() const { return width_; }
@@ -73,11 +73,20 @@ using ImageRgbF = Image<RgbF>;
 // The one rounding from a float colour channel to 8 bits, used everywhere:
 // clamp to [0, 1], scale by 255, round half up: q = floor(255 v + 0.5).
 // NaN maps to 0. Every exact-answer case depends on this one function.
-std::uint8_t to_unorm8(float v);
+// Inline: it runs once per channel of every pixel the raster labs write.
+inline std::uint8_t to_unorm8(float v) {
+    if (!(v > 0.0f)) return 0;  // also NaN
+    if (v >= 1.0f) return 255;
+    // v * 255 + 0.5 lies in (0.5, 255.5): the conversion truncates, which is
+    // floor for a positive value.
+    return static_cast<std::uint8_t>(v * 255.0f + 0.5f);
+}
 // Inverse of to_unorm8 on its range: q / 255.
 inline float from_unorm8(std::uint8_t q) { return static_cast<float>(q) / 255.0f; }
 // A linear RGBA colour in [0, 1] to 8 bits with to_unorm8, channel by channel.
-Rgba8 to_rgba8(const glm::vec4& c);
+inline Rgba8 to_rgba8(const glm::vec4& c) {
+    return {to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b), to_unorm8(c.a)};
+}
 glm::vec4 to_vec4(const Rgba8& p);
 
 // sRGB transfer function (IEC 61966-2-1), on one linear channel in [0, 1].
@@ -88,9 +97,9 @@ float srgb_decode(float encoded);
 // and what is wrong (missing, truncated, not that format, too large).
 ImageRgba8 load_png(const std::filesystem::path& path);
 void save_png(const std::filesystem::path& path, const ImageRgba8& image);
-ImageRgbF load_hdr(const std::filesystem::path& path);   // Radiance RGBE
+ImageRgbF load_hdr(const std::filesystem::path& path);  // Radiance RGBE
 void save_hdr(const std::filesystem::path& path, const ImageRgbF& image);
-ImageRgbF load_pfm(const std::filesystem::path& path);   // portable float map (PF)
+ImageRgbF load_pfm(const std::filesystem::path& path);  // portable float map (PF)
 void save_pfm(const std::filesystem::path& path, const ImageRgbF& image);
 // OpenEXR (libopenexr): reads R, G, B (or Y, as grey) of any pixel type from
 // the first part, its data window as the image; writes 32-bit float RGB,

@@ -28,16 +28,29 @@
 //   gfx::rasterize_clip(p, q, r, width, height, options,
 //                       [&](int x, int y, float depth, const Color& f) { ... });
 //
-// Nothing here allocates; off-screen rows and columns cost nothing.
+//   // Many triangles: tile by tile (the same pixels, in the same order per
+//   // pixel, with the framebuffer's tile in cache).
+//   gfx::TileBins bins(width, height);
+//   for (std::uint32_t i = 0; i < tris.size(); ++i) bins.add(i, tris[i][0], tris[i][1],
+//   tris[i][2]); bins.for_each_tile([&](const gfx::PixelRect& tile, const
+//   std::vector<std::uint32_t>& list) {
+//       for (std::uint32_t i : list) gfx::rasterize(tris[i][0], tris[i][1], tris[i][2], tile,
+//       emit);
+//   });
+//
+// The rasterizer allocates nothing (TileBins' lists do, and keep their
+// memory); off-screen rows and columns cost nothing.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace gfx {
 
@@ -54,6 +67,11 @@ struct WindowVertex {
     double x = 0.0;
     double y = 0.0;
     A attr{};
+};
+
+// The pixels [x0, x1) x [y0, y1) of window space: the image, or a tile of it.
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 
 // ---- lerp policies -----------------------------------------------------------
@@ -126,15 +144,15 @@ struct Edge {
 // Fills the rows of a triangle whose corners are sorted (lo, mid, hi).
 template <class A, class Emit, class Lerp>
 void fill_sorted(const WindowVertex<A>& lo, const WindowVertex<A>& mid, const WindowVertex<A>& hi,
-                 int width, int height, Emit& emit, Lerp& lerp) {
+                 const PixelRect& clip, Emit& emit, Lerp& lerp) {
     // Rows ceil(y_lo) .. ceil(y_hi) - 1 (a centre on the bottom corner's row
     // is in, one on the top corner's row is out), clipped to the image in
     // double before any conversion to int.
-    const double row_first = std::max(std::ceil(lo.y), 0.0);
-    const double row_last = std::min(std::ceil(hi.y) - 1.0, static_cast<double>(height) - 1.0);
+    const double row_first = std::max(std::ceil(lo.y), static_cast<double>(clip.y0));
+    const double row_last = std::min(std::ceil(hi.y) - 1.0, static_cast<double>(clip.y1) - 1.0);
     if (!(row_first <= row_last)) return;
     const Edge<A> long_edge(lo, hi), lower_edge(lo, mid), upper_edge(mid, hi);
-    const double last_column = static_cast<double>(width) - 1.0;
+    const double first_column = clip.x0, last_column = static_cast<double>(clip.x1) - 1.0;
     for (int y = static_cast<int>(row_first), y_end = static_cast<int>(row_last); y <= y_end; ++y) {
         const double yd = y;
         // The short edge: lo-mid below mid's y, mid-hi from it on (a row
@@ -150,7 +168,7 @@ void fill_sorted(const WindowVertex<A>& lo, const WindowVertex<A>& mid, const Wi
         }
         // Columns ceil(x_left) .. ceil(x_right) - 1: a centre on the left
         // edge is in, one on the right edge is out.
-        const double col_first = std::max(std::ceil(x_left), 0.0);
+        const double col_first = std::max(std::ceil(x_left), first_column);
         const double col_last = std::min(std::ceil(x_right) - 1.0, last_column);
         if (!(col_first <= col_last)) continue;  // empty, off-screen (or NaN)
         const A a_left = lerp(e_left->lower->attr, e_left->upper->attr, e_left->t_at(yd));
@@ -211,8 +229,17 @@ double signed_area2(const WindowVertex<A>& a, const WindowVertex<A>& b, const Wi
 template <class A, class Emit, class Lerp = LerpFields>
 bool rasterize(const WindowVertex<A>& a, const WindowVertex<A>& b, const WindowVertex<A>& c,
                int width, int height, Emit&& emit, Lerp&& lerp = {}) {
+    return rasterize(a, b, c, PixelRect{0, 0, width, height}, emit, lerp);
+}
+
+// The same, emitting only the pixels inside `clip` (a tile of the image): the
+// same pixels with the same attributes as the whole image's call has there,
+// since the crossings and t never depend on where the clipping starts.
+template <class A, class Emit, class Lerp = LerpFields>
+bool rasterize(const WindowVertex<A>& a, const WindowVertex<A>& b, const WindowVertex<A>& c,
+               const PixelRect& clip, Emit&& emit, Lerp&& lerp = {}) {
     using raster_detail::below;
-    if (width <= 0 || height <= 0) return false;
+    if (clip.x1 <= clip.x0 || clip.y1 <= clip.y0) return false;
     if (!raster_detail::in_range(a) || !raster_detail::in_range(b) || !raster_detail::in_range(c))
         return false;
     const WindowVertex<A>* lo = &a;
@@ -224,9 +251,73 @@ bool rasterize(const WindowVertex<A>& a, const WindowVertex<A>& b, const WindowV
     // From the sorted corners, so that the corners' order never decides
     // whether a nearly flat triangle counts as flat.
     if (signed_area2(*lo, *mid, *hi) == 0.0) return false;
-    raster_detail::fill_sorted(*lo, *mid, *hi, width, height, emit, lerp);
+    raster_detail::fill_sorted(*lo, *mid, *hi, clip, emit, lerp);
     return true;
 }
+
+// Tiles for drawing many triangles with a cache-sized piece of the
+// framebuffer at a time, as hardware and llvmpipe do: each triangle is listed
+// in every tile its bounding box meets, in the order added; drawing tile by
+// tile, each triangle clipped to the tile (rasterize with a PixelRect), gives
+// every pixel the same fragments in the same order as drawing the triangles
+// one after the other, so order-dependent results (a depth test's ties,
+// blending) are unchanged. Keep one TileBins and clear() it between frames:
+// its lists keep their memory.
+class TileBins {
+  public:
+    TileBins(int width, int height, int tile_size = 64)
+        : width_(std::max(width, 0)),
+          height_(std::max(height, 0)),
+          tile_(std::max(tile_size, 1)),
+          columns_((width_ + tile_ - 1) / tile_),
+          rows_((height_ + tile_ - 1) / tile_),
+          lists_(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_)) {}
+
+    void clear() {
+        for (std::vector<std::uint32_t>& list : lists_) list.clear();
+    }
+
+    // Lists triangle `index` in the tiles its corners' bounding box meets
+    // (none when it is off the image). Corners: anything with
+    // window x and y members (WindowVertex, glm::vec2, glm::vec3, ...).
+    template <class Corner>
+    void add(std::uint32_t index, const Corner& a, const Corner& b, const Corner& c) {
+        const double ax = a.x, bx = b.x, cx = c.x, ay = a.y, by = b.y, cy = c.y;
+        const double x_min = std::min({ax, bx, cx}), x_max = std::max({ax, bx, cx});
+        const double y_min = std::min({ay, by, cy}), y_max = std::max({ay, by, cy});
+        // The covered pixels lie in [ceil(min), ceil(max) - 1]: floor and
+        // ceil give a range that holds them, clipped in double first.
+        const double x0 = std::max(std::floor(x_min), 0.0);
+        const double x1 = std::min(std::ceil(x_max), static_cast<double>(width_) - 1.0);
+        const double y0 = std::max(std::floor(y_min), 0.0);
+        const double y1 = std::min(std::ceil(y_max), static_cast<double>(height_) - 1.0);
+        if (!(x0 <= x1 && y0 <= y1)) return;  // off the image, or NaN
+        const int tx0 = static_cast<int>(x0) / tile_, tx1 = static_cast<int>(x1) / tile_;
+        const int ty0 = static_cast<int>(y0) / tile_, ty1 = static_cast<int>(y1) / tile_;
+        for (int ty = ty0; ty <= ty1; ++ty)
+            for (int tx = tx0; tx <= tx1; ++tx)
+                lists_[static_cast<std::size_t>(ty * columns_ + tx)].push_back(index);
+    }
+
+    // Calls draw(tile, indices) for every tile that lists a triangle, with the
+    // tile's PixelRect and its triangles' indices in the order added.
+    template <class Draw>
+    void for_each_tile(Draw&& draw) const {
+        for (int ty = 0; ty < rows_; ++ty)
+            for (int tx = 0; tx < columns_; ++tx) {
+                const std::vector<std::uint32_t>& list =
+                    lists_[static_cast<std::size_t>(ty * columns_ + tx)];
+                if (list.empty()) continue;
+                const PixelRect tile{tx * tile_, ty * tile_, std::min((tx + 1) * tile_, width_),
+                                     std::min((ty + 1) * tile_, height_)};
+                draw(tile, static_cast<const std::vector<std::uint32_t>&>(list));
+            }
+    }
+
+  private:
+    int width_, height_, tile_, columns_, rows_;
+    std::vector<std::vector<std::uint32_t>> lists_;
+};
 
 // ---- (b) clip-space triangles ------------------------------------------------
 
