@@ -349,6 +349,11 @@ void* operator new(std::size_t size) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+// The nothrow forms too (Catch2 registers its tests with them): otherwise the
+// library's nothrow new allocates what the replaced delete frees, a mismatch
+// that AddressSanitizer reports.
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return std::malloc(size ? size : 1); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 TEST_CASE("near-plane clipping: the pixels of the analytically clipped polygon") {
     // 64 x 64: window x = 32 ndc_x + 31.5, so NDC in 1/256 steps lands on
