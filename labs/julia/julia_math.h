@@ -310,7 +310,7 @@ struct ThreadIndex {
 
 // A GFX_TODO reached in device code cannot call the host's gfx::todo_reached:
 // there it sets the task's bit in a device variable, and the host reads the
-// bits back after each frame (collect_device_todos in julia_host.cu) and
+// bits back after each frame (collect_device_todos below, called by julia_host.cu) and
 // reports them as the CPU path does.
 inline constexpr const char* task_names[] = {
     "julia.distance", "julia.volume", "julia.volume_strided", "julia.volume_lookup", "julia.march",
@@ -332,6 +332,18 @@ JULIA_HD constexpr int task_index(const char* name) {
 #ifdef __CUDACC__
 // One copy per .cu file that includes this (only julia_host.cu launches kernels).
 static __device__ unsigned int julia_device_todo_mask = 0;
+#include "cuda_check.h"
+namespace julia {
+// Reports the stubs that device code reached (the mask's bits) as the CPU
+// path's GFX_TODO does. Given code: julia_host.cu calls it after each frame;
+// it sits here because the mask is one per .cu file, the kernels' own.
+static inline void collect_device_todos() {
+    unsigned mask = 0;
+    JULIA_CUDA_CHECK(cudaMemcpyFromSymbol(&mask, julia_device_todo_mask, sizeof mask));
+    for (int i = 0; i < task_count; ++i)
+        if (mask & (1u << i)) gfx::todo_reached(task_names[i]);
+}
+}  // namespace julia
 #endif
 #ifdef __CUDA_ARCH__
 #undef GFX_TODO

@@ -54,14 +54,6 @@ __global__ void render_volume_kernel(GpuTexture3D texture, std::uint32_t* pixels
 
 inline dim3 to_dim3(Dim3 d) { return dim3(d.x, d.y, d.z); }
 
-// Stubs reached in device code set bits of julia_device_todo_mask
-// (julia_math.h): report them as the CPU path's GFX_TODO does.
-void collect_device_todos() {
-    unsigned mask = 0;
-    JULIA_CUDA_CHECK(cudaMemcpyFromSymbol(&mask, julia_device_todo_mask, sizeof mask));
-    for (int i = 0; i < task_count; ++i)
-        if (mask & (1u << i)) gfx::todo_reached(task_names[i]);
-}
 
 // ---- the renderer's state -------------------------------------------------------------------------
 
