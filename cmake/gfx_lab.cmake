@@ -7,9 +7,21 @@
 #   <prefix>solution-<lab>  the student files taken from solutions/<lab>/
 # Everything but MAIN also goes into a static library <variant>-<lab>-lib, so
 # that tests/<lab>_test.cpp can call the solution's functions directly.
-# The student files are the ones lab.toml lists in `student_files`; they are
-# copied into the build tree first, so that a submission's own copy of a given
-# header can never shadow the real one (#include "x.h" looks beside the file).
+# The student files are the ones lab.toml lists in `student_files`. They are
+# compiled where they are (labs/<lab>/<file>, solutions/<lab>/<file> or the
+# submission's), never from a copy, so that compiler errors, breakpoints and
+# compile_commands.json name the file the student edits. Their folder comes
+# first on the include path (a student header such as julia.h, included as
+# <julia.h> by given code, is the variant's own), then the lab's given code.
+# A quoted #include looks beside the including file first: a submission tree
+# that holds copies of given headers uses its copies for its own files. The
+# grader builds from a snapshot of the student files alone
+# (grader/pipeline/grade.cpp), so there the given headers are always the lab's.
+# tomllib, which reads lab.toml, is in Python's standard library from 3.11
+# (Debian 12's python3; tools/setup.sh installs it).
+find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)
+set(GFX_MANIFEST_READER "${CMAKE_CURRENT_LIST_DIR}/gfx_manifest.py")
+
 function(gfx_add_lab)
     cmake_parse_arguments(LAB "" "NAME;MAIN;MANIFEST;DIR;TARGET_PREFIX;SOLUTION_DIR;SUBMISSION_DIR" "SOURCES;LIBRARIES" ${ARGN})
     if(NOT LAB_DIR)
@@ -37,21 +49,19 @@ function(gfx_add_lab)
             set(from "${LAB_SOLUTION_DIR}")
         endif()
         set(target "${LAB_TARGET_PREFIX}${variant}-${LAB_NAME}")
-        set(copy_dir "${CMAKE_CURRENT_BINARY_DIR}/${variant}-student-files")
         set(student_sources "")
         foreach(file IN LISTS student_files)
             if(NOT EXISTS "${from}/${file}")
                 message(FATAL_ERROR "gfxlabs: ${target}: student file ${from}/${file} is missing")
             endif()
-            configure_file("${from}/${file}" "${copy_dir}/${file}" COPYONLY)
             # CUDA files only where CUDA is enabled (cmake/gfx_cuda.cmake); the
             # CPU path builds without them.
             if(file MATCHES "\\.cu$" AND NOT GFX_HAVE_CUDA)
                 continue()
             endif()
-            if(file MATCHES "\\.(c|cc|cpp|cu)$")
-                list(APPEND student_sources "${copy_dir}/${file}")
-            endif()
+            # Headers too: IDEs then list them with the target (CMake compiles
+            # only the .c/.cc/.cpp/.cu ones).
+            list(APPEND student_sources "${from}/${file}")
         endforeach()
         set(given "")
         foreach(src IN LISTS LAB_SOURCES)
@@ -59,8 +69,9 @@ function(gfx_add_lab)
         endforeach()
         set(lib "${target}-lib")
         add_library(${lib} STATIC ${given} ${student_sources})
-        # Student files first, so their headers win over nothing but themselves.
-        target_include_directories(${lib} PUBLIC "${copy_dir}" "${LAB_DIR}")
+        # The student files' folder first: their headers win over the lab's
+        # stubs of the same name (the solution's julia.h over labs/julia/julia.h).
+        target_include_directories(${lib} PUBLIC "${from}" "${LAB_DIR}")
         target_link_libraries(${lib} PUBLIC gfx::framework ${LAB_LIBRARIES})
         target_compile_definitions(${lib} PUBLIC
             GFX_LAB_NAME="${LAB_NAME}"
@@ -74,22 +85,18 @@ function(gfx_add_lab)
     endforeach()
 endfunction()
 
-# Reads `student_files = ["a.cpp", "b.h"]` from a lab manifest (one line).
+# Reads the `student_files` list of a lab manifest with Python's tomllib
+# (cmake/gfx_manifest.py), the whole TOML grammar rather than one line's shape.
 function(gfx_read_student_files manifest out_var)
     if(NOT EXISTS "${manifest}")
         message(FATAL_ERROR "gfxlabs: lab manifest ${manifest} not found")
     endif()
-    file(STRINGS "${manifest}" lines REGEX "^[ \t]*student_files[ \t]*=")
-    list(LENGTH lines n)
-    if(NOT n EQUAL 1)
-        message(FATAL_ERROR "gfxlabs: ${manifest}: expected one line `student_files = [...]`")
+    execute_process(COMMAND "${Python3_EXECUTABLE}" "${GFX_MANIFEST_READER}" "${manifest}"
+                    OUTPUT_VARIABLE files ERROR_VARIABLE problem RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+        string(STRIP "${problem}" problem)
+        message(FATAL_ERROR "gfxlabs: ${problem}")
     endif()
-    string(REGEX MATCHALL "\"[^\"]+\"" quoted "${lines}")
-    set(files "")
-    foreach(q IN LISTS quoted)
-        string(REPLACE "\"" "" f "${q}")
-        list(APPEND files "${f}")
-    endforeach()
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${manifest}")
     set(${out_var} "${files}" PARENT_SCOPE)
 endfunction()

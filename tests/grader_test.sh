@@ -76,6 +76,8 @@ fixture_compile_error)
     "$grader" grade "$tmp/sub" "${fixture[@]}" --out "$tmp/out" >"$tmp/log" 2>&1
     rc=$?; [[ $rc == 1 ]] || { cat "$tmp/log"; fail "exited $rc, expected 1"; }
     json 'l=r["labs"][0]; assert not l["build_ok"] and "error" in l["build_log"] and all(c["verdict"]=="build failed" for c in l["cases"]), l' "$tmp/out/report.json" || fail "no build failure with the compiler's message"
+    # Under the student's own file name, not its path in the grader's work folder.
+    json 'import re; l=r["labs"][0]["build_log"]; assert re.search(r"^shade\.cpp:2:\d+: error", l, re.M), l' "$tmp/out/report.json" || fail "the compiler's message does not name shade.cpp:2"
     ;;
 fixture_missing_file)
     mkdir -p "$tmp/sub/fixture"

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 BUILD_PACKAGES=(
-    build-essential cmake ninja-build pkg-config git xz-utils
+    build-essential cmake ninja-build pkg-config git xz-utils python3
     libglm-dev libstb-dev libtinyobjloader-dev libtomlplusplus-dev
     nlohmann-json3-dev libcli11-dev libfmt-dev catch2
     libglfw3-dev libgl-dev libegl-dev libosmesa6-dev
@@ -13,7 +13,7 @@ BUILD_PACKAGES=(
     bubblewrap ccache unzip libssl-dev libopenexr-dev
 )
 TEST_PACKAGES=(
-    xvfb xauth python3 python3-numpy python3-skimage python3-pil chromium
+    xvfb xauth python3-numpy python3-skimage python3-pil chromium
     imagemagick openimageio-tools x11-apps x11-utils libxml2-utils
     clang  # the clang CI leg (CMakePresets.json, tools/test.sh)
 )

@@ -74,6 +74,16 @@ std::string snapshot_student_files(const LabManifest& manifest, const fs::path& 
     return "";
 }
 
+// The compiler names a student file by its path in the snapshot
+// (WORK/submissions/NAME/src/LAB/FILE, since the lab builds it in place); the
+// student knows it as FILE: "shade.cpp:12:3: error: ...".
+std::string with_student_file_names(std::string log, const fs::path& lab_snapshot) {
+    const std::string prefix = lab_snapshot.string() + "/";
+    for (std::size_t at = log.find(prefix); at != std::string::npos; at = log.find(prefix, at))
+        log.erase(at, prefix.size());
+    return log;
+}
+
 struct CaseTask {
     std::string lab;
     CaseSpec spec;
@@ -392,7 +402,8 @@ SubmissionResult grade_submission(const GradeOptions& o, const fs::path& submiss
             ++built;
             if (b.exit_code != 0 || !fs::exists(bin_dir / ("lab-" + lr.lab), ec)) {
                 lr.build_ok = false;
-                lr.build_log = b.timed_out ? "the build took longer than 15 minutes" : tail(b.output, 12000);
+                lr.build_log = b.timed_out ? "the build took longer than 15 minutes"
+                                           : tail(with_student_file_names(b.output, snapshot / lr.lab), 12000);
             }
         }
     }
