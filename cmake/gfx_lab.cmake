@@ -7,6 +7,11 @@
 #   <prefix>solution-<lab>  the student files taken from solutions/<lab>/
 # Everything but MAIN also goes into a static library <variant>-<lab>-lib, so
 # that tests/<lab>_test.cpp can call the solution's functions directly.
+# Where every student file is a source file (no student header that the given
+# code includes), the given code is the same in both variants: it is compiled
+# once, into <prefix>given-<lab> and <prefix>given-<lab>-main, and both
+# variants link those objects. gfx_lab_compiled_targets(<lab> VAR) lists the
+# targets that compile a lab's code, for a setting that all of them need.
 # The student files are the ones lab.toml lists in `student_files`. They are
 # compiled where they are (labs/<lab>/<file>, solutions/<lab>/<file> or the
 # submission's), never from a copy, so that compiler errors, breakpoints and
@@ -42,6 +47,38 @@ function(gfx_add_lab)
     if(GFX_BUILD_SOLUTIONS AND EXISTS "${LAB_SOLUTION_DIR}")
         list(APPEND variants solution)
     endif()
+    set(given "")
+    foreach(src IN LISTS LAB_SOURCES)
+        list(APPEND given "${LAB_DIR}/${src}")
+    endforeach()
+    set(lab_definitions GFX_LAB_NAME="${LAB_NAME}" GFX_LAB_MANIFEST="${LAB_MANIFEST}")
+    # A student header (julia.h, say) is compiled into the given code as well:
+    # then each variant compiles the given code with its own.
+    set(given_is_shared ON)
+    foreach(file IN LISTS student_files)
+        if(NOT file MATCHES "\\.(c|cc|cpp|cu)$")
+            set(given_is_shared OFF)
+        endif()
+    endforeach()
+    set(compiled "")
+    if(given_is_shared)
+        set(given_target "${LAB_TARGET_PREFIX}given-${LAB_NAME}")
+        add_library(${given_target}-main OBJECT "${LAB_DIR}/${LAB_MAIN}")
+        set(given_targets ${given_target}-main)
+        set(given_objects "")
+        if(given)  # a lab may have no given code but its main
+            add_library(${given_target} OBJECT ${given})
+            list(APPEND given_targets ${given_target})
+            set(given_objects $<TARGET_OBJECTS:${given_target}>)
+        endif()
+        foreach(t IN LISTS given_targets)
+            target_include_directories(${t} PUBLIC "${LAB_DIR}")
+            target_link_libraries(${t} PUBLIC gfx::framework ${LAB_LIBRARIES})
+            target_compile_definitions(${t} PUBLIC ${lab_definitions})
+            gfx_target_warnings(${t})
+        endforeach()
+        list(APPEND compiled ${given_targets})
+    endif()
     foreach(variant IN LISTS variants)
         if(variant STREQUAL "lab")
             set(from "${LAB_SUBMISSION_DIR}")
@@ -63,26 +100,35 @@ function(gfx_add_lab)
             # only the .c/.cc/.cpp/.cu ones).
             list(APPEND student_sources "${from}/${file}")
         endforeach()
-        set(given "")
-        foreach(src IN LISTS LAB_SOURCES)
-            list(APPEND given "${LAB_DIR}/${src}")
-        endforeach()
         set(lib "${target}-lib")
-        add_library(${lib} STATIC ${given} ${student_sources})
+        if(given_is_shared)
+            add_library(${lib} STATIC ${given_objects} ${student_sources})
+            add_executable(${target} $<TARGET_OBJECTS:${given_target}-main>)
+            set_target_properties(${target} PROPERTIES LINKER_LANGUAGE CXX)
+        else()
+            add_library(${lib} STATIC ${given} ${student_sources})
+            add_executable(${target} "${LAB_DIR}/${LAB_MAIN}")
+            list(APPEND compiled ${target})
+        endif()
         # The student files' folder first: their headers win over the lab's
         # stubs of the same name (the solution's julia.h over labs/julia/julia.h).
         target_include_directories(${lib} PUBLIC "${from}" "${LAB_DIR}")
         target_link_libraries(${lib} PUBLIC gfx::framework ${LAB_LIBRARIES})
-        target_compile_definitions(${lib} PUBLIC
-            GFX_LAB_NAME="${LAB_NAME}"
-            GFX_LAB_MANIFEST="${LAB_MANIFEST}"
-            GFX_LAB_VARIANT="${variant}")
+        target_compile_definitions(${lib} PUBLIC ${lab_definitions} GFX_LAB_VARIANT="${variant}")
         gfx_target_warnings(${lib})
-        add_executable(${target} "${LAB_DIR}/${LAB_MAIN}")
         target_link_libraries(${target} PRIVATE ${lib})
         gfx_target_warnings(${target})
         set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+        list(APPEND compiled ${lib})
     endforeach()
+    set_property(GLOBAL PROPERTY GFX_LAB_COMPILED_TARGETS_${LAB_TARGET_PREFIX}${LAB_NAME} "${compiled}")
+endfunction()
+
+# The targets that compile lab LAB's code (given and student files, every
+# variant), for a setting that all of them need (an include folder, say).
+function(gfx_lab_compiled_targets lab out_var)
+    get_property(targets GLOBAL PROPERTY GFX_LAB_COMPILED_TARGETS_${lab})
+    set(${out_var} "${targets}" PARENT_SCOPE)
 endfunction()
 
 # Reads the `student_files` list of a lab manifest with Python's tomllib
