@@ -146,13 +146,7 @@ void run_case(const GradeOptions& o, const CaseSpec& spec, const fs::path& stude
     fs::path run_dir = o.work_root / "runs" / unique_name();
     fs::create_directories(run_dir);
     fs::path student_out = run_dir / ("student" + ext);
-    SandboxSpec sb;
-    sb.argv = {student_binary.string()};
-    for (const std::string& a : case_arguments(spec)) sb.argv.push_back(a);
-    sb.argv.insert(sb.argv.end(), {"--out", student_out.string()});
-    sb.output_dir = run_dir;
-    sb.read_only = {student_binary.parent_path()};
-    sb.env = {{"PATH", "/usr/bin:/bin"}, {"HOME", run_dir.string()}, {"LANG", "C.UTF-8"}};
+    SandboxSpec sb = case_sandbox(spec, student_binary, run_dir, student_out);
     sb.limits.cpu_seconds = spec.timeout_s;
     sb.limits.wall_seconds = spec.timeout_s * 1.5 + 1;
     sb.limits.memory_bytes = static_cast<std::size_t>(spec.memory_mb * 1024 * 1024);
@@ -214,6 +208,24 @@ void run_case(const GradeOptions& o, const CaseSpec& spec, const fs::path& stude
 }  // namespace gfx::grade
 
 namespace gfx::grade {
+
+bool case_uses_gpu(const CaseSpec& spec) {
+    auto device = spec.params.find("device");
+    return device != spec.params.end() && device->second == "gpu";
+}
+
+SandboxSpec case_sandbox(const CaseSpec& spec, const fs::path& binary, const fs::path& run_dir,
+                         const fs::path& out_file) {
+    SandboxSpec sb;
+    sb.argv = {binary.string()};
+    for (const std::string& a : case_arguments(spec)) sb.argv.push_back(a);
+    sb.argv.insert(sb.argv.end(), {"--out", out_file.string()});
+    sb.output_dir = run_dir;
+    sb.read_only = {binary.parent_path()};
+    sb.env = {{"PATH", "/usr/bin:/bin"}, {"HOME", run_dir.string()}, {"LANG", "C.UTF-8"}};
+    sb.allow_gpu = case_uses_gpu(spec);
+    return sb;
+}
 
 void apply_sandbox_defaults(const GradeOptions& o, SandboxSpec& spec) {
     std::error_code ec;

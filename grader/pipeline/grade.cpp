@@ -303,13 +303,7 @@ double render_reference(const GradeOptions& o, const fs::path& binary, const Cas
     fs::path run_dir = o.work_root / "runs" / unique_name("ref-");
     fs::create_directories(run_dir);
     fs::path produced = run_dir / ("reference" + out_file.extension().string());
-    SandboxSpec sb;
-    sb.argv = {binary.string()};
-    for (const std::string& a : case_arguments(spec)) sb.argv.push_back(a);
-    sb.argv.insert(sb.argv.end(), {"--out", produced.string()});
-    sb.output_dir = run_dir;
-    sb.read_only = {binary.parent_path()};
-    sb.env = {{"PATH", "/usr/bin:/bin"}, {"HOME", run_dir.string()}, {"LANG", "C.UTF-8"}};
+    SandboxSpec sb = case_sandbox(spec, binary, run_dir, produced);
     sb.limits.cpu_seconds = std::max(60.0, spec.timeout_s * 3);
     sb.limits.wall_seconds = sb.limits.cpu_seconds * 2;
     sb.limits.memory_bytes = static_cast<std::size_t>(std::max(spec.memory_mb, 2048.0) * 1024 * 1024);

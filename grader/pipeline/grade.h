@@ -12,6 +12,7 @@
 #include <gfx/manifest.h>
 
 #include "report/result.h"
+#include "sandbox/sandbox.h"
 
 namespace gfx::grade {
 
@@ -81,9 +82,19 @@ void score_case(const CaseSpec& spec, const ImageRgbF& student, const ImageRgbF&
 
 // What every student process must not see: the solutions, the golden images,
 // the grader's work folders (other submissions, the reference cache).
-void apply_sandbox_defaults(const GradeOptions& options, struct SandboxSpec& spec);
+void apply_sandbox_defaults(const GradeOptions& options, SandboxSpec& spec);
 
 // The lab binary's flags for a case (--scene, --size, --param...).
 std::vector<std::string> case_arguments(const CaseSpec& spec);
+
+// Whether a case asks for the GPU (params device = "gpu"): its runs, the
+// student's and the solution's, get the GPU's device nodes in the sandbox.
+bool case_uses_gpu(const CaseSpec& spec);
+
+// The sandbox of one run of a case, student's or solution's, before its
+// limits: `binary` with the case's flags writing `out_file` in `run_dir`, the
+// only writable folder; the binary's folder read-only; the GPU for gpu cases.
+SandboxSpec case_sandbox(const CaseSpec& spec, const std::filesystem::path& binary,
+                         const std::filesystem::path& run_dir, const std::filesystem::path& out_file);
 
 }  // namespace gfx::grade

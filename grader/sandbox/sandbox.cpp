@@ -869,7 +869,7 @@ SandboxResult run_with(const SandboxSpec& spec, const Probe& probe) {
     // Soft limit: SIGXCPU; a program that catches it is killed a second later.
     rlim_t cpu = static_cast<rlim_t>(sane_seconds(std::ceil(spec.limits.cpu_seconds), 1));
     push_limit(RLIMIT_CPU, cpu, cpu + 1);
-    if (spec.limits.memory_bytes)
+    if (spec.limits.memory_bytes && !spec.allow_gpu)
         push_limit(RLIMIT_AS, limit(spec.limits.memory_bytes), limit(spec.limits.memory_bytes));
     push_limit(RLIMIT_FSIZE, limit(spec.limits.max_output_file_bytes),
                limit(spec.limits.max_output_file_bytes));

@@ -43,7 +43,11 @@ struct SandboxSpec {
     std::vector<std::filesystem::path> hidden;  // masked by an empty tmpfs (e.g. inside read_only)
     std::map<std::string, std::string> env;  // the whole environment (plus PWD, the output folder)
     SandboxLimits limits;
-    bool allow_gpu = false;           // bind /dev/nvidia* when present
+    // Bind /dev/nvidia* (when present) and /sys, for a case that asks for the
+    // GPU. Such a run has no address-space limit (RLIMIT_AS): the CUDA driver
+    // reserves far more virtual memory than any limit here (cudaGetDeviceCount
+    // fails under one), so only the cgroup's memory limit bounds it.
+    bool allow_gpu = false;
     std::optional<SandboxMode> mode;  // force a mode; default: sandbox_mode()
     // Hand the whole output_dir tree (not just the folder) to the run's uid:
     // for a build folder that earlier runs wrote and this one updates.
