@@ -1,5 +1,6 @@
 #pragma once
-// The subcommands of gfx-grade behind main.cpp's flags.
+// The subcommands of gfx-grade behind main.cpp's flags, one file each
+// (grade_command.cpp, bless_command.cpp, ...; diff in diff_command.h).
 #include <string>
 #include <vector>
 
@@ -20,14 +21,5 @@ int batch_command(const CommonOptions& options, const std::string& dir, const st
                   const std::string& shard);
 int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir);
 int release_command(const CommonOptions& options, const std::string& dest, bool force);
-
-// Unpacks an archive (.zip, .tar, .tar.gz, .tgz, .tar.xz) into `dest`, inside
-// the sandbox so that a hostile archive can write nowhere else. Throws
-// InputError naming the archive when it cannot be unpacked.
-void unpack_archive(const std::filesystem::path& archive, const std::filesystem::path& dest);
-bool is_archive(const std::filesystem::path& path);
-
-// "K/N" -> (K, N) with 1 <= K <= N; throws InputError.
-std::pair<int, int> parse_shard(const std::string& text);
 
 }  // namespace gfx::grade
