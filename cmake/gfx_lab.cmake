@@ -42,6 +42,8 @@ function(gfx_add_lab)
         set(LAB_SOLUTION_DIR "${GFX_SOLUTIONS_ROOT}/${LAB_NAME}")
     endif()
     gfx_read_student_files("${LAB_MANIFEST}" student_files)
+    # Every declared lab gets the generated contract test (tests/contract.cmake).
+    set_property(GLOBAL APPEND PROPERTY GFX_DECLARED_LABS "${LAB_TARGET_PREFIX}|${LAB_NAME}")
 
     set(variants lab)
     if(GFX_BUILD_SOLUTIONS AND EXISTS "${LAB_SOLUTION_DIR}")

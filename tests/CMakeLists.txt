@@ -44,16 +44,8 @@ foreach(source IN LISTS GFX_UNIT_TEST_SOURCES)
     catch_discover_tests(${target} TEST_PREFIX "unit.${name}." PROPERTIES TIMEOUT 120)
 endforeach()
 
-# The lab contract, checked on the fixture lab's two variants.
-set(_contract "${CMAKE_CURRENT_SOURCE_DIR}/contract_test.sh")
-foreach(check IN ITEMS student_exit3 solution_exit0 list_json bad_flags bad_scene bad_size
-                       no_partial_output case_flag time_flag help deterministic)
-    add_test(NAME contract.${check}
-             COMMAND bash "${_contract}" ${check} $<TARGET_FILE:lab-fixture> $<TARGET_FILE:solution-fixture>)
-    set_tests_properties(contract.${check} PROPERTIES TIMEOUT 60)
-endforeach()
-
-# Further integration tests register themselves from tests/*.cmake.
+# Further integration tests register themselves from tests/*.cmake; the lab
+# contract of every declared lab, the fixture's included, is tests/contract.cmake's.
 file(GLOB GFX_TEST_MODULES "${CMAKE_CURRENT_SOURCE_DIR}/*.cmake")
 foreach(module IN LISTS GFX_TEST_MODULES)
     include("${module}")

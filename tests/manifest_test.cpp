@@ -23,7 +23,9 @@ TEST_CASE("manifest: the fixture lab's cases, with defaults applied", "[manifest
     CHECK(m.cases[2].format == "pfm");
     CHECK(m.cases[2].timeout_s == 3.0);
     CHECK(m.cases[3].params.at("tint") == "0.5");
-    CHECK(m.cases[3].todo == std::vector<std::string>{"fixture.tint"});
+    // The tinted scene shades before it tints: its cases reach both stubs.
+    CHECK(m.cases[3].todo == std::vector<std::string>{"fixture.shade", "fixture.tint"});
+    CHECK(m.cases[3].needs.empty());
 }
 
 TEST_CASE("manifest: a missing file names the file", "[manifest]") {

@@ -420,11 +420,14 @@ TEST_CASE("lab.toml: every case names its task, a scene, and matches its golden 
     int hidden = 0, stress = 0;
     for (const gfx::CaseSpec& c : m.cases) {
         INFO(c.name);
-        // scanline.<task>.<variant>, and <task> is one of the stubs it needs.
+        // scanline.<task>.<variant>, and <task> is one of the stubs it needs:
+        // one it reaches untouched (todo) or behind another stub (needs).
         const std::string task = c.name.substr(0, c.name.rfind('.'));
         CHECK(tasks.count(task) == 1);
-        CHECK(std::find(c.todo.begin(), c.todo.end(), task) != c.todo.end());
-        for (const std::string& t : c.todo) CHECK(tasks.count(t) == 1);
+        std::vector<std::string> needed = c.todo;
+        needed.insert(needed.end(), c.needs.begin(), c.needs.end());
+        CHECK(std::find(needed.begin(), needed.end(), task) != needed.end());
+        for (const std::string& t : needed) CHECK(tasks.count(t) == 1);
         graded.insert(task);
         hidden += c.hidden;
         stress += c.stress;

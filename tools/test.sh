@@ -1,24 +1,28 @@
 #!/usr/bin/env bash
 # Runs the whole test suite on a fresh Debian 12 machine: installs what is
 # missing, configures, builds, runs ctest; then the bad-input and unit tests
-# again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# again under AddressSanitizer + UndefinedBehaviorSanitizer. Every flag is in
+# CMakePresets.json, so that one preset reproduces each stage of CI:
+#   cmake --workflow --preset ci       the main stage (configure, build, test)
+#   presets asan-ci, clang, scalar     the sanitizers' stage and the portability legs
 #   tools/test.sh            everything
-#   tools/test.sh -R regex   only the ctest tests matching regex (default preset)
+#   tools/test.sh -R regex   only the ctest tests matching regex (ci preset)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 
-# Sanitizers: the unit tests (framework, labs' solutions, comparison,
-# reports) and the lab contract, rebuilt with ASan + UBSan. The sandbox's
-# tests stay out: their hostile programs run under RLIMIT_AS, which ASan's
+# Sanitizers (preset asan-ci): the unit tests (framework, labs' solutions,
+# comparison, reports) and the lab contract on the fixture lab and the broken
+# mini-lab, rebuilt with ASan + UBSan. The sandbox's tests stay out (the test
+# preset's filter): their hostile programs run under RLIMIT_AS, which ASan's
 # shadow memory cannot live with. Line tables (-g1) are all the debug
 # information that the sanitizers' stack traces use (file, line, function);
-# they compile in about two thirds of the time of the preset's full -g.
+# they compile in about two thirds of the time of the asan preset's full -g.
 asan_build() {
-    cmake --preset asan -DGFX_WERROR=ON -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
-        -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" >/dev/null
-    local targets=(lab-fixture solution-fixture) known t name
-    known=$(ninja -C build/asan -t targets all)
+    cmake --preset asan-ci >/dev/null
+    local targets=(lab-fixture solution-fixture gfx-contract-check broken-lab-student broken-lab-solution)
+    local known t name
+    known=$(ninja -C build/asan-ci -t targets all)
     for t in tests/*_test.cpp; do
         name=$(basename "$t" _test.cpp)
         # A student release has no solutions, hence no tests of the labs' code.
@@ -26,7 +30,7 @@ asan_build() {
             targets+=("test-$name")
         fi
     done
-    cmake --build --preset asan -j "$jobs" --target "${targets[@]}"
+    cmake --build --preset asan-ci -j "$jobs" --target "${targets[@]}"
 }
 # ---- Portability legs: Clang and the metrics' scalar path ------------------
 # The image metrics' and the framework's unit tests, built with Clang (preset
@@ -65,10 +69,10 @@ if [[ ${GFX_TEST_STAGE:-} == asan-build ]]; then  # the background build below
 fi
 
 tools/setup.sh --test
-cmake --preset default -DGFX_WERROR=ON >/dev/null
-cmake --build --preset default -j "$jobs"
+cmake --preset ci >/dev/null
+cmake --build --preset ci -j "$jobs"
 if [[ $# -gt 0 ]]; then
-    exec ctest --preset default -j "$jobs" "$@"
+    exec ctest --preset ci -j "$jobs" "$@"
 fi
 
 # The sanitizer build runs while the tests do, at the lowest priority, so that
@@ -76,8 +80,8 @@ fi
 # a one-threaded configure step) and little else. It gets a session of its
 # own whose autogroup, where the kernel has them, is lowered too: otherwise
 # the scheduler shares the cores between sessions whatever the nice value.
-mkdir -p build/asan
-asan_log=build/asan/tools-test-build.log asan_group=build/asan/tools-test-build.pgid
+mkdir -p build/asan-ci
+asan_log=build/asan-ci/tools-test-build.log asan_group=build/asan-ci/tools-test-build.pgid
 rm -f "$asan_group"
 GFX_TEST_STAGE=asan-build setsid -w bash -c 'echo $$ >"$0"; echo 19 >/proc/self/autogroup 2>/dev/null
     exec nice -n 19 bash tools/test.sh' "$asan_group" >"$asan_log" 2>&1 </dev/null &
@@ -90,10 +94,10 @@ stop_asan_build() {
 }
 trap stop_asan_build EXIT
 
-ctest --preset default -j "$jobs"
+ctest --preset ci -j "$jobs"
 rc=0
 wait "$asan_pid" || rc=$?
 cat "$asan_log"
 [[ $rc == 0 ]] || { echo "tools/test.sh: the background build (sanitizers, portability legs) failed (exit $rc)"; exit "$rc"; }
-ctest --preset asan -j "$jobs" -R '^(unit|contract)\.' -E '^unit\.sandbox\.'
+ctest --preset asan-ci -j "$jobs"
 legs_test

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -52,6 +53,31 @@ void parse_size(const std::string& text, int& w, int& h) {
     h = std::stoi(m[2]);
     if (w < 1 || h < 1 || w > max_image_side || h > max_image_side)
         throw InputError("--size " + text + ": each side must be 1 to " + std::to_string(max_image_side));
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out.empty() ? "none" : out;
+}
+
+// A --param key must be one that the scene declares (Scene::params); with no
+// scene (a lab's own --sweep), one that some scene of the lab declares.
+// `from_case`: the manifest's case gave the key (its message names the case).
+void check_param_declared(const std::string& key, const Scene* scene, const SceneRegistry& scenes,
+                          const std::string& from_case) {
+    auto declares = [&](const Scene& s) {
+        return std::find(s.params.begin(), s.params.end(), key) != s.params.end();
+    };
+    const std::string where = from_case.empty() ? "--param " + key : "case " + from_case + ": param " + key;
+    if (scene) {
+        if (!declares(*scene))
+            throw InputError(where + ": scene " + scene->name + " has no such parameter (its parameters: " +
+                             joined(scene->params) + ")");
+        return;
+    }
+    if (std::none_of(scenes.all().begin(), scenes.all().end(), declares))
+        throw InputError(where + ": no scene of this lab has such a parameter (see --list)");
 }
 
 }  // namespace
@@ -138,13 +164,15 @@ int LabApp::run_checked(int argc, char** argv) {
             j["scenes"] = nlohmann::json::array();
             for (const Scene& s : scenes_.all())
                 j["scenes"].push_back({{"name", s.name}, {"description", s.description},
-                                       {"width", s.width}, {"height", s.height}, {"uses", s.uses}});
+                                       {"width", s.width}, {"height", s.height},
+                                       {"params", s.params}, {"uses", s.uses}});
             j["cases"] = nlohmann::json::array();
             for (const CaseSpec& c : manifest.cases)
                 j["cases"].push_back({{"name", c.name}, {"scene", c.scene}, {"width", c.width},
                                       {"height", c.height}, {"params", c.params},
                                       {"points", c.points}, {"stress", c.stress},
-                                      {"hidden", c.hidden}, {"todo", c.todo}});
+                                      {"hidden", c.hidden}, {"todo", c.todo},
+                                      {"needs", c.needs}, {"format", c.format}});
             std::cout << j.dump(2) << "\n";
         } else {
             std::cout << "scenes of " << lab_ << ":\n";
@@ -193,6 +221,13 @@ int LabApp::run_checked(int argc, char** argv) {
             throw InputError("--param " + p + ": expected key=value");
         request.params.set(p.substr(0, eq), p.substr(eq + 1));
     }
+    // Before rendering: a mistyped key would otherwise render the default.
+    for (const auto& [key, value] : request.params.values()) {
+        const bool on_command_line = std::any_of(params.begin(), params.end(), [&](const std::string& p) {
+            return p.compare(0, key.size() + 1, key + "=") == 0;
+        });
+        check_param_declared(key, scene, scenes_, on_command_line ? "" : case_name);
+    }
     if (!out.empty()) {
         std::string ext = lower_extension(out);
         if (ext != ".png" && ext != ".hdr" && ext != ".pfm" && ext != ".exr")
@@ -206,8 +241,6 @@ int LabApp::run_checked(int argc, char** argv) {
     auto start = std::chrono::steady_clock::now();
     Frame frame = scene->render(request);
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    for (const std::string& key : request.params.unread())
-        std::cerr << "warning: --param " << key << " is not used by scene " << scene_name << "\n";
     if (!out.empty()) save_frame(out, frame);
     if (time) {
         nlohmann::json t{{"lab", lab_}, {"scene", scene_name}, {"width", request.width},

@@ -114,9 +114,13 @@ LabManifest load_manifest(const std::filesystem::path& path) {
             cs.golden = c["golden"].value_or(true);
             if (cs.format != "png" && cs.format != "hdr" && cs.format != "pfm")
                 bad(path, cs.name + ": format must be \"png\", \"hdr\" or \"pfm\"");
-            if (auto* todo = c["todo"].as_array())
-                for (auto& n : *todo)
-                    if (auto s = n.value<std::string>()) cs.todo.push_back(*s);
+            for (auto [key, list] : {std::pair{"todo", &cs.todo}, std::pair{"needs", &cs.needs}})
+                if (auto* names = c[key].as_array())
+                    for (auto& n : *names) {
+                        auto s = n.value<std::string>();
+                        if (!s) bad(path, cs.name + ": " + key + " must be a list of stub names");
+                        list->push_back(*s);
+                    }
             read_tolerance(c, cs.tolerance, path);
             cs.timeout_s = number_or(c["timeout_s"], cs.timeout_s, path, cs.name + ".timeout_s");
             cs.memory_mb = number_or(c["memory_mb"], cs.memory_mb, path, cs.name + ".memory_mb");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 
@@ -377,37 +378,55 @@ gfx::SweepTable irradiance_sweep(const gfx::RenderRequest& rq) {
 std::vector<gfx::Scene> all_scenes() {
     using S = gfx::Scene;
     std::vector<S> s;
-    auto add = [&](const char* name, const char* what, int w, int h, std::vector<std::string> uses,
+    // The --param keys a scene reads (LabApp rejects any other): those of its
+    // input (input_image, input_env), of its output (tone_mapped,
+    // hdr_or_exposed), then its own.
+    using Keys = std::vector<std::string>;
+    auto keys = [](std::initializer_list<Keys> parts) {
+        Keys all;
+        for (const Keys& part : parts) all.insert(all.end(), part.begin(), part.end());
+        return all;
+    };
+    const Keys image{"image", "lo", "hi", "bad_pixels"}, env{"env", "env_width"};
+    const Keys tone{"key", "white"}, exposed{"output", "t", "curve"};
+    auto add = [&](const char* name, const char* what, int w, int h, std::vector<std::string> uses, Keys params,
                    std::function<gfx::Frame(const gfx::RenderRequest&)> f) {
         S sc;
         sc.name = name;
         sc.description = what;
         sc.width = w;
         sc.height = h;
+        sc.params = std::move(params);
         sc.uses = std::move(uses);
         sc.render = std::move(f);
         s.push_back(std::move(sc));
     };
     add("asset", "a generated HDR image (image=sky|studio|chart|black), written as is", 256, 128,
-        {"generated image"}, render_asset);
+        {"generated image"}, image, render_asset);
     add("exposure", "Z = f(E t): exposure t through a response curve (curve=gamma22|srgb|camera)", 256, 128,
-        {"generated image"}, render_exposure);
+        {"generated image"}, keys({image, {"t", "curve"}}), render_exposure);
     add("reinhard", "Reinhard's photographic operator (key, white)", 256, 128, {"generated image"},
-        render_reinhard);
+        keys({image, tone}), render_reinhard);
     add("auto_exposure", "out of a tunnel: adaptation over frames (frame, tau, dt)", 256, 128,
-        {"generated image"}, render_auto_exposure);
-    add("blur", "separable Gaussian blur of HDR values (sigma)", 256, 128, {"generated image"}, render_blur);
+        {"generated image"},
+        keys({image, tone, {"frame", "switch_frame", "dt", "tau"}}), render_auto_exposure);
+    add("blur", "separable Gaussian blur of HDR values (sigma)", 256, 128, {"generated image"},
+        keys({image, {"sigma"}}), render_blur);
     add("glow", "bright parts over a threshold, blurred in HDR and added back", 256, 128,
-        {"generated image"}, render_glow);
-    add("vignette", "natural vignetting, cos^4 (fov)", 256, 128, {"generated image"}, render_vignette);
+        {"generated image"},
+        keys({image, {"threshold", "sigma", "strength", "scale"}}), render_glow);
+    add("vignette", "natural vignetting, cos^4 (fov)", 256, 128, {"generated image"},
+        keys({image, {"fov"}}), render_vignette);
     add("post", "glow, vignette and Reinhard: the whole display chain", 256, 128, {"generated image"},
-        render_post);
+        keys({image, tone, {"threshold", "sigma", "strength", "scale", "fov"}}), render_post);
     add("fresnel", "an HDR environment reflected by a sphere or a mesh, (1 - V.N)^p", 200, 150,
-        {"environment map", "torus mesh (object=mesh)"}, render_fresnel);
+        {"environment map", "torus mesh (object=mesh)"}, keys({env, exposed, {"f0", "p", "object"}}),
+        render_fresnel);
     add("irradiance", "the diffuse irradiance map (method=brute|sh)", 64, 32, {"environment map"},
-        render_irradiance);
+        keys({env, {"method", "small_width"}}), render_irradiance);
     add("diffuse", "a diffuse object lit by the environment's irradiance", 200, 150,
-        {"environment map", "torus mesh (object=mesh)"}, render_diffuse);
+        {"environment map", "torus mesh (object=mesh)"},
+        keys({env, exposed, {"method", "small_width", "object"}}), render_diffuse);
     return s;
 }
 

@@ -152,6 +152,16 @@ bool wants_gpu(const gfx::RenderRequest& request) {
 
 std::vector<gfx::Scene> all_scenes() {
     std::vector<gfx::Scene> scenes;
+    // The --param keys that frame_settings reads, which every scene calls;
+    // LabApp rejects a key that a scene does not declare.
+    const std::vector<std::string> frame_params{
+        "c",       "iterations", "escape", "power", "tilt",  "offset",   "mode",
+        "volume",  "layout",     "step",   "epsilon", "max_steps", "normal_step", "colour",
+        "shadows", "fov",        "yaw",    "pitch", "distance", "eye",   "target"};
+    auto with_frame_params = [&](std::vector<std::string> own) {
+        own.insert(own.begin(), frame_params.begin(), frame_params.end());
+        return own;
+    };
 
     gfx::Scene julia_scene;
     julia_scene.name = "julia";
@@ -159,6 +169,7 @@ std::vector<gfx::Scene> all_scenes() {
         "a quaternion Julia set by sphere tracing: mode=direct|volume, c=r,i,j,k, device=cpu|gpu";
     julia_scene.width = 320;
     julia_scene.height = 240;
+    julia_scene.params = with_frame_params({"device"});
     julia_scene.uses = {"cuda (device=gpu only)"};
     gfx::Camera cam;
     cam.eye = {4.6f * std::cos(0.349f) * std::sin(0.524f), 4.6f * std::sin(0.349f),
@@ -185,6 +196,7 @@ std::vector<gfx::Scene> all_scenes() {
     distance.description = "the distance estimate over the plane z = plane (grey d / scale; red 0, blue the bound)";
     distance.width = 161;
     distance.height = 161;
+    distance.params = with_frame_params({"plane", "scale"});
     distance.render = [](const gfx::RenderRequest& r) -> gfx::Frame {
         const FrameSettings s = frame_settings(r);
         const float plane = static_cast<float>(ranged(r.params, "plane", 0.0, -box_half, box_half));
@@ -207,6 +219,7 @@ std::vector<gfx::Scene> all_scenes() {
     field.description = "layer `layer` of the volume (volume=N, layout=coalesced|strided), nearest sample per pixel";
     field.width = 128;
     field.height = 128;
+    field.params = with_frame_params({"layer", "scale"});
     field.render = [](const gfx::RenderRequest& r) -> gfx::Frame {
         const FrameSettings s = frame_settings(r);
         const VolumeGrid& g = s.grid;

@@ -480,8 +480,11 @@ gfx::Frame render_request(const std::string& name, const gfx::RenderRequest& r) 
     throw gfx::InputError("--param opengl=" + opengl + ": expected off, only or beside");
 }
 
+// `own_params`: the --param keys of the scene's build_* function; every scene
+// also reads build_scene's and render_request's (LabApp rejects any other key).
 gfx::Scene scene(const std::string& name, const std::string& description, int w, int h,
-                 std::vector<std::string> uses, gfx::Scene::Controller controller) {
+                 std::vector<std::string> own_params, std::vector<std::string> uses,
+                 gfx::Scene::Controller controller) {
     gfx::Scene s;
     s.name = name;
     s.description = description +
@@ -491,6 +494,9 @@ gfx::Scene scene(const std::string& name, const std::string& description, int w,
                     "normals=mesh|zero, specular, exponent, cull, opengl=off|only|beside";
     s.width = w;
     s.height = h;
+    s.params = std::move(own_params);
+    s.params.insert(s.params.end(), {"shading", "filter", "texture", "env", "light", "normals", "specular",
+                                     "exponent", "cull", "opengl"});
     s.uses = std::move(uses);
     s.camera = build_scene(name, gfx::Params{}, w, h).camera;
     s.controller = controller;
@@ -504,20 +510,22 @@ std::vector<gfx::Scene> all_scenes() {
     using C = gfx::Scene::Controller;
     std::vector<gfx::Scene> s;
     s.push_back(scene("triangle", "one triangle, red, green and blue corners, tilted; --param tilt=35",
-                      160, 120, {"colours", "normals", "uvs"}, C::orbit));
+                      160, 120, {"tilt"}, {"colours", "normals", "uvs"}, C::orbit));
     s.push_back(scene("balls", "two spheres, spherical normals, uv = (x, y); --param segments=32",
-                      320, 240, {"procedural UV spheres", "normals", "uvs"}, C::orbit));
+                      320, 240, {"segments"}, {"procedural UV spheres", "normals", "uvs"}, C::orbit));
     s.push_back(scene("cube", "the six-coloured cube, uv 0..1 per face; --param view=corner|front|near|inside",
-                      160, 120, {"gfx::make_cube", "colours", "normals", "uvs"}, C::orbit));
+                      160, 120, {"view"}, {"gfx::make_cube", "colours", "normals", "uvs"}, C::orbit));
     s.push_back(scene("meshes", "a textured torus or globe; --param mesh=torus|globe, faceted=false",
-                      200, 150, {"procedural torus and UV sphere", "normals", "uvs"}, C::orbit));
+                      200, 150, {"mesh", "faceted"}, {"procedural torus and UV sphere", "normals", "uvs"},
+                      C::orbit));
     s.push_back(scene("bunny", "the Stanford bunny, mirror-like; --param faceted=false, turn=20",
-                      200, 150, {"assets/meshes/bunny.obj (compiled in)", "normals"}, C::orbit));
+                      200, 150, {"faceted", "turn"}, {"assets/meshes/bunny.obj (compiled in)", "normals"},
+                      C::orbit));
     s.push_back(scene("maze", "a random maze seen from inside, floor and brick walls; --param "
                               "seed=4, view=corridor|wall|above",
-                      200, 150, {"gfx::make_maze", "normals", "uvs"}, C::fly));
+                      200, 150, {"seed", "view"}, {"gfx::make_maze", "normals", "uvs"}, C::fly));
     s.push_back(scene("plane", "a textured plane receding to the horizon; --param uv_scale=20",
-                      200, 150, {"gfx::make_plane", "uvs"}, C::orbit));
+                      200, 150, {"uv_scale"}, {"gfx::make_plane", "uvs"}, C::orbit));
     return s;
 }
 

@@ -368,66 +368,69 @@ std::vector<Triangle> make_soup(int count, std::uint64_t seed, int width, int he
 
 std::vector<gfx::Scene> make_scenes() {
     std::vector<gfx::Scene> s;
+    // `params`: the --param keys the scene reads (LabApp rejects any other).
     auto add = [&](std::string name, std::string description, int w, int h,
+                   std::vector<std::string> params,
                    std::function<gfx::Frame(const RenderRequest&)> render) {
         gfx::Scene scene;
         scene.name = std::move(name);
         scene.description = std::move(description);
         scene.width = w;
         scene.height = h;
+        scene.params = std::move(params);
         scene.render = std::move(render);
         s.push_back(std::move(scene));
     };
     add("flat_bottom",
         "one flat-bottom triangle, one colour (fill_flat_bottom); "
         "--param winding=ccw|cw",
-        64, 64, render_flat_bottom);
+        64, 64, {"winding"}, render_flat_bottom);
     add("flat_bottom_ties",
-        "flat-bottom triangles on pixel centres sharing edges, drawn additively", 64, 48,
+        "flat-bottom triangles on pixel centres sharing edges, drawn additively", 64, 48, {},
         render_flat_bottom_ties);
     add("flat_top", "one flat-top triangle, one colour; --param winding=ccw|cw, rotate=0..2", 64,
-        64, [](const RenderRequest& r) {
+        64, {"winding", "rotate", "mirror"}, [](const RenderRequest& r) {
             const glm::vec3 c{0.3f, 0.8f, 0.4f};
             return render_single(r, {vtx(36.2, 8.9, c), vtx(58.1, 54.4, c), vtx(7.7, 54.4, c)});
         });
     add("arbitrary",
         "one general triangle, one colour; --param winding=ccw|cw, rotate=0..2, "
         "mirror=true",
-        64, 64, [](const RenderRequest& r) {
+        64, 64, {"winding", "rotate", "mirror"}, [](const RenderRequest& r) {
             const glm::vec3 c{0.4f, 0.6f, 1.0f};
             return render_single(r, {vtx(9.3, 14.7, c), vtx(55.6, 27.2, c), vtx(22.9, 58.1, c)});
         });
     add("smooth",
         "one general triangle with red, green and blue corners; --param "
         "winding=ccw|cw, rotate=0..2, mirror=true",
-        64, 64, [](const RenderRequest& r) {
+        64, 64, {"winding", "rotate", "mirror"}, [](const RenderRequest& r) {
             return render_single(r, {vtx(6.5, 8.25, {1, 0, 0}), vtx(58.75, 21.5, {0, 1, 0}),
                                      vtx(27.0, 57.5, {0, 0, 1})});
         });
     add("worked_example",
         "(0,0) red, (4,0) blue, (2,2) green scaled by --param scale (16) "
         "and moved by (8,8): at (2,1) the colour is (0.25, 0.5, 0.25)",
-        80, 48, render_worked_example);
+        80, 48, {"scale"}, render_worked_example);
     add("pixel_centres", "small triangles with every corner on a pixel centre, drawn additively",
-        32, 32, render_pixel_centres);
+        32, 32, {}, render_pixel_centres);
     add("tiles",
         "a square tiled by triangles sharing edges, drawn additively: even grey "
         "means every pixel once; --param pattern=grid|fan|jitter, n, seed",
-        128, 128, render_tiles);
+        128, 128, {"pattern", "n", "seed"}, render_tiles);
     add("slivers",
         "a fan of slivers sharing edges and needles thinner than a pixel, drawn "
         "additively; --param count",
-        128, 128, render_slivers);
+        128, 128, {"count"}, render_slivers);
     add("degenerate",
         "a square of two triangles among zero-area and NaN/Inf triangles, which "
         "must draw nothing",
-        64, 64, render_degenerate);
-    add("offscreen", "triangles partly and wholly outside the image", 64, 64, render_offscreen);
-    add("huge", "triangles with corners 1e7 pixels away", 64, 64, render_huge);
-    add("random", "random triangles; --param count, seed, size, smooth=true|false", 128, 128,
+        64, 64, {}, render_degenerate);
+    add("offscreen", "triangles partly and wholly outside the image", 64, 64, {}, render_offscreen);
+    add("huge", "triangles with corners 1e7 pixels away", 64, 64, {}, render_huge);
+    add("random", "random triangles; --param count, seed, size, smooth=true|false", 128, 128, {"count", "seed", "size", "smooth"},
         render_random);
     add("soup", "a soup of 100000 small random triangles (the benchmark); --param count, seed",
-        1000, 1000, [](const RenderRequest& r) {
+        1000, 1000, {"count", "seed"}, [](const RenderRequest& r) {
             int count = r.params.get_int("count", 100000);
             if (count < 0 || count > 10'000'000)
                 throw gfx::InputError("--param count=" + std::to_string(count) +

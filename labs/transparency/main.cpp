@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "raster.h"
 #include "scenes.h"
@@ -28,6 +29,12 @@ float checked_float(const gfx::Params& params, const std::string& key, float fal
     const float v = params.get_float(key, fallback);
     if (!std::isfinite(v)) throw gfx::InputError("--param " + key + ": must be a finite number");
     return v;
+}
+
+// The --param keys of a scene drawn by render_with: its own, then mode and passes.
+std::vector<std::string> drawn_params(std::vector<std::string> own) {
+    own.insert(own.end(), {"mode", "passes"});
+    return own;
 }
 
 using Builder = std::function<std::vector<Triangle>(const gfx::RenderRequest&)>;
@@ -57,6 +64,7 @@ int main(int argc, char** argv) {
                                   "alpha over a transparent background)",
                    .width = 64,
                    .height = 64,
+                   .params = {"order", "view", "mode"},
                    .uses = {},
                    .render = [](const gfx::RenderRequest& req) -> gfx::Frame {
                        const std::string order = req.params.get_string("order", "red_over_blue");
@@ -82,6 +90,7 @@ int main(int argc, char** argv) {
                                   "-0.5, -0.4, -0.6 arriving in that order, alpha 0.5, on black",
                    .width = 128,
                    .height = 128,
+                   .params = drawn_params({}),
                    .uses = {},
                    .render = render_with(
                        [](const gfx::RenderRequest&) { return transparency::order_example(); },
@@ -92,6 +101,7 @@ int main(int argc, char** argv) {
          .description = "three nested translucent cubes (--param yaw=, pitch= in degrees)",
          .width = 192,
          .height = 192,
+         .params = drawn_params({"yaw", "pitch"}),
          .uses = {},
          .camera = cubes_start,
          .controller = gfx::Scene::Controller::orbit,
@@ -108,6 +118,7 @@ int main(int argc, char** argv) {
                    .description = "two quads that cross in depth: no order of triangles is right",
                    .width = 128,
                    .height = 128,
+                   .params = drawn_params({}),
                    .uses = {},
                    .render = render_with(
                        [](const gfx::RenderRequest&) { return transparency::intersecting_quads(); },
@@ -117,6 +128,7 @@ int main(int argc, char** argv) {
                                   "shuffled order (--param seed=)",
                    .width = 128,
                    .height = 128,
+                   .params = drawn_params({"layers", "seed"}),
                    .uses = {},
                    .render = render_with(
                        [](const gfx::RenderRequest& req) {
@@ -130,6 +142,7 @@ int main(int argc, char** argv) {
                    .description = "two translucent squares at the same depth over a third",
                    .width = 96,
                    .height = 96,
+                   .params = drawn_params({}),
                    .uses = {},
                    .render = render_with(
                        [](const gfx::RenderRequest&) { return transparency::coplanar_quads(); },
@@ -138,6 +151,7 @@ int main(int argc, char** argv) {
                    .description = "alpha 0 (invisible) and alpha 1 (opaque) layers",
                    .width = 96,
                    .height = 96,
+                   .params = drawn_params({}),
                    .uses = {},
                    .render = render_with(
                        [](const gfx::RenderRequest&) { return transparency::alpha_extremes(); },
@@ -148,6 +162,7 @@ int main(int argc, char** argv) {
                        "with vertices 1e7 off screen, and degenerate triangles",
                    .width = 128,
                    .height = 128,
+                   .params = drawn_params({}),
                    .uses = {},
                    .render = render_with(
                        [](const gfx::RenderRequest& req) {
@@ -160,6 +175,7 @@ int main(int argc, char** argv) {
                        "seed=)",
                    .width = 1000,
                    .height = 1000,
+                   .params = drawn_params({"count", "seed"}),
                    .uses = {},
                    .render = render_with(
                        [](const gfx::RenderRequest& req) {

@@ -21,7 +21,9 @@
 //   stress = false
 //   hidden = false             # visible to students only after the due date
 //   partial = false            # partial credit by the share of good pixels
-//   todo = ["scanline.flat_bottom"]
+//   todo = ["scanline.flat_bottom"]   # exactly the stubs the untouched lab reaches (CPU path)
+//   needs = []                        # the further stubs the case needs, which it reaches only
+//                                     # once a `todo` stub is written or on a GPU
 //   format = "png"             # the output: png (8-bit), hdr or pfm (float)
 //   golden = true              # false: no golden image (too large to ship); graded
 //                              # only where the solution renders the reference live
@@ -52,7 +54,12 @@ struct CaseSpec {
     bool stress = false;
     bool hidden = false;
     bool partial = false;
+    // The stubs that the student variant, untouched, reaches on the CPU path
+    // (the contract test checks it exactly), and the further ones the case
+    // needs: behind another stub (a stub returns before calling them) or on
+    // a GPU only. todo = [] means the case needs no student code.
     std::vector<std::string> todo;
+    std::vector<std::string> needs;
     std::string description;
     std::string format = "png";
     bool golden = true;

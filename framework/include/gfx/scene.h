@@ -15,7 +15,8 @@
 namespace gfx {
 
 // --param key=value pairs, typed on read. Reading a malformed value throws
-// InputError naming the key; keys that no scene reads are reported by LabApp.
+// InputError naming the key; a key that the scene does not declare
+// (Scene::params) is rejected by LabApp before the scene renders.
 class Params {
   public:
     void set(const std::string& key, const std::string& value) { values_[key] = value; }
@@ -54,6 +55,10 @@ struct Scene {
     std::string description;
     int width = 256;   // default output size
     int height = 256;
+    // The --param keys the scene reads (any mode of it), for --list; LabApp
+    // rejects any other key with exit 2, so that a typo never renders the
+    // default silently.
+    std::vector<std::string> params;
     std::vector<std::string> uses;  // assets and attributes it loads, for --list
     // 3D scenes: the starting camera and how the viewer drives it.
     std::optional<Camera> camera;
