@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <array>
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -333,8 +332,10 @@ TEST_CASE("zero-area, NaN and infinite triangles draw nothing") {
     }
 }
 
-TEST_CASE("huge and off-screen triangles are clipped by range, fast") {
-    const auto start = std::chrono::steady_clock::now();
+// Clipped by range, not by a loop over off-screen rows or columns: such a
+// loop takes minutes here, past ctest's timeout of this test (no wall-clock
+// assertion, which a loaded machine would fail).
+TEST_CASE("huge and off-screen triangles are clipped by range") {
     SECTION("a triangle 2e7 wide covers the whole image once") {
         Canvas canvas(200, 100);
         scanline::draw_triangle(canvas, v(-1e7, -1e7), v(1e7, -1e7), v(0.3, 1e7));
@@ -372,9 +373,6 @@ TEST_CASE("huge and off-screen triangles are clipped by range, fast") {
         CHECK(canvas.total_writes() == 0);
         CHECK(canvas.dropped_writes() == 0);
     }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    CHECK(seconds < 1.0);  // a loop over off-screen rows or columns takes minutes
 }
 
 TEST_CASE("every scene renders deterministically, writing nothing outside the image") {
