@@ -61,23 +61,13 @@ std::string joined(const std::vector<std::string>& names) {
     return out.empty() ? "none" : out;
 }
 
-// A --param key must be one that the scene declares (Scene::params); with no
-// scene (a lab's own --sweep), one that some scene of the lab declares.
+// A --param key must be one that the scene declares (Scene::params).
 // `from_case`: the manifest's case gave the key (its message names the case).
-void check_param_declared(const std::string& key, const Scene* scene, const SceneRegistry& scenes,
-                          const std::string& from_case) {
-    auto declares = [&](const Scene& s) {
-        return std::find(s.params.begin(), s.params.end(), key) != s.params.end();
-    };
+void check_param_declared(const std::string& key, const Scene& scene, const std::string& from_case) {
+    if (std::find(scene.params.begin(), scene.params.end(), key) != scene.params.end()) return;
     const std::string where = from_case.empty() ? "--param " + key : "case " + from_case + ": param " + key;
-    if (scene) {
-        if (!declares(*scene))
-            throw InputError(where + ": scene " + scene->name + " has no such parameter (its parameters: " +
-                             joined(scene->params) + ")");
-        return;
-    }
-    if (std::none_of(scenes.all().begin(), scenes.all().end(), declares))
-        throw InputError(where + ": no scene of this lab has such a parameter (see --list)");
+    throw InputError(where + ": scene " + scene.name + " has no such parameter (its parameters: " +
+                     joined(scene.params) + ")");
 }
 
 }  // namespace
@@ -221,12 +211,15 @@ int LabApp::run_checked(int argc, char** argv) {
             throw InputError("--param " + p + ": expected key=value");
         request.params.set(p.substr(0, eq), p.substr(eq + 1));
     }
-    // Before rendering: a mistyped key would otherwise render the default.
-    for (const auto& [key, value] : request.params.values()) {
-        const bool on_command_line = std::any_of(params.begin(), params.end(), [&](const std::string& p) {
-            return p.compare(0, key.size() + 1, key + "=") == 0;
-        });
-        check_param_declared(key, scene, scenes_, on_command_line ? "" : case_name);
+    // Before rendering: a mistyped key would otherwise render the default. A
+    // lab's --sweep reads keys of its own and checks them itself.
+    if (scene && sweep->count() == 0) {
+        for (const auto& [key, value] : request.params.values()) {
+            const bool on_command_line = std::any_of(params.begin(), params.end(), [&](const std::string& p) {
+                return p.compare(0, key.size() + 1, key + "=") == 0;
+            });
+            check_param_declared(key, *scene, on_command_line ? "" : case_name);
+        }
     }
     if (!out.empty()) {
         std::string ext = lower_extension(out);

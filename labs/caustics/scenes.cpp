@@ -181,6 +181,12 @@ Setup read_setup(const gfx::Params& p) {
 
 std::vector<gfx::Scene> all_scenes() {
     std::vector<gfx::Scene> s;
+    // The --param keys of read_setup, which every scene reads; LabApp rejects
+    // a key that a scene does not declare.
+    const std::vector<std::string> setup_params{
+        "water", "amplitude", "gain",  "cells",    "octaves", "speed",    "depth",
+        "tile",  "t",         "light", "light_x",  "light_y", "light_z",  "light_w",
+        "strength", "ior",    "mesh",  "max_concentration", "dispersion", "ior_spread"};
     auto add = [&](const char* name, const char* what, int w, int h, std::vector<std::string> uses,
                    std::function<gfx::Frame(const gfx::RenderRequest&)> f) {
         gfx::Scene sc;
@@ -188,6 +194,7 @@ std::vector<gfx::Scene> all_scenes() {
         sc.description = what;
         sc.width = w;
         sc.height = h;
+        sc.params = setup_params;
         sc.uses = std::move(uses);
         sc.render = std::move(f);
         s.push_back(std::move(sc));
@@ -202,6 +209,7 @@ std::vector<gfx::Scene> all_scenes() {
         "the pool through the camera: the floor through the water, lit by the caustic map, and the "
         "sky reflected",
         200, 150, {"gradient noise", "water mesh", "caustic map"}, render_pool_scene);
+    s.back().params.insert(s.back().params.end(), {"map_size", "view_mesh", "exposure", "output"});
     s.back().camera = pool_camera();
     s.back().controller = gfx::Scene::Controller::orbit;
     return s;
