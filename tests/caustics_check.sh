@@ -29,7 +29,7 @@ assert mesh[2] < mesh[0] and mesh[5] < mesh[3], mesh
 PY
     ;;
 bad_input)
-    for p in water=choppy octaves=9 cells=64 light_w=2 ior=nan depth=0 mesh=0 t=inf light=sideways; do
+    for p in water=choppy octaves=9 cells=64 light_w=2 ior=nan depth=0 mesh=0 t=inf light=sideways bogus=1; do
         "$lab" --scene caustic_map --param "$p" --out "$tmp/o.pfm" 2>"$tmp/err"
         [[ $? == 2 ]] || fail "--param $p did not exit 2"
         grep -q -- "${p%%=*}" "$tmp/err" || fail "the message for $p does not name it: $(cat "$tmp/err")"
