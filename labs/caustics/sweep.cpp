@@ -118,7 +118,7 @@ std::string crossing(const std::vector<gfx::SweepRow>& a, const std::vector<gfx:
         lo = std::max(lo, cmin);
         hi = std::min(hi, cmax);
     }
-    if (!(lo < hi)) return "they do not overlap in time";
+    if (!(lo < hi)) return "they do not cross: they do not overlap in time";
     const int steps = 400;
     double previous = 0.0;
     std::string found;
