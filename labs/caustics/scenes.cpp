@@ -36,13 +36,6 @@ int int_param(const gfx::Params& p, const std::string& key, int fallback, int lo
     return v;
 }
 
-// Bad input, like a malformed value: a --param that the scene does not know
-// (a typo would otherwise render the default silently).
-void reject_unread(const gfx::Params& p, const char* scene) {
-    for (const std::string& key : p.unread())
-        throw gfx::InputError("--param " + key + ": not a parameter of scene " + scene);
-}
-
 // Window pixel (x, row) of a width x height image over one tile: the floor
 // point under its centre (the inverse of floor_to_window).
 glm::vec2 pixel_to_floor(int x, int row, int width, int height, float tile) {
@@ -65,7 +58,6 @@ gfx::Camera pool_camera() {
 // caustics.surface alone: per pixel of one tile, (h - depth, n_x, n_z).
 gfx::Frame render_surface(const gfx::RenderRequest& rq) {
     const Setup s = read_setup(rq.params);
-    reject_unread(rq.params, "surface");
     ImageRgbF out(rq.width, rq.height);
     for (int row = 0; row < rq.height; ++row)
         for (int x = 0; x < rq.width; ++x) {
@@ -81,7 +73,6 @@ gfx::Frame render_surface(const gfx::RenderRequest& rq) {
 // where none lands.
 gfx::Frame render_refraction(const gfx::RenderRequest& rq) {
     const Setup s = read_setup(rq.params);
-    reject_unread(rq.params, "refraction");
     ImageRgbF out(rq.width, rq.height);
     for (int row = 0; row < rq.height; ++row)
         for (int x = 0; x < rq.width; ++x) {
@@ -97,7 +88,6 @@ gfx::Frame render_refraction(const gfx::RenderRequest& rq) {
 // The caustic map of one tile, in HDR (irradiance).
 gfx::Frame render_caustic_map(const gfx::RenderRequest& rq) {
     const Setup s = read_setup(rq.params);
-    reject_unread(rq.params, "caustic_map");
     const WaterMesh mesh = make_water_mesh(s.waves, s.mesh, s.t);
     return make_caustic_map_rgb(mesh, s.light, s.iors(), rq.width, rq.height, s.max_concentration);
 }
@@ -110,7 +100,6 @@ gfx::Frame render_pool_scene(const gfx::RenderRequest& rq) {
     const float exposure = ranged_param(rq.params, "exposure", 2.5f, 0.0f, 1e6f);
     const std::string output = rq.params.get_string("output", "ldr");
     if (output != "ldr" && output != "hdr") bad("output", "expected ldr or hdr");
-    reject_unread(rq.params, "pool");
     const ImageRgbF map = make_caustic_map_rgb(make_water_mesh(s.waves, s.mesh, s.t), s.light,
                                                s.iors(), map_size, map_size, s.max_concentration);
     PoolView view;
