@@ -135,11 +135,21 @@ bad_input)
     [[ $? == 2 ]] || fail "bad shard not refused"
     "$grader" --no-such-flag >"$tmp/log" 2>&1
     [[ $? == 2 ]] || fail "unknown flag not refused"
+    "$grader" grade "$src/tests/fixture_lab/solutions" --cuda maybe "${fixture[@]}" --out "$tmp/out" >"$tmp/log" 2>&1
+    [[ $? == 2 ]] && grep -q "cuda" "$tmp/log" || fail "a bad --cuda not refused"
     ;;
 labs_not_attempted)
     "$grader" grade "$src/labs" --work "$work" --out "$tmp/out" >"$tmp/log" 2>&1
     rc=$?; [[ $rc == 1 ]] || { tail -40 "$tmp/log"; fail "grading labs/ exited $rc, expected 1"; }
     stubs_verdicts "$tmp/out/report.json" "$src/labs" || fail "a stub was not 'not attempted' (or a given case did not pass)"
+    # Without a GPU (--cuda auto) no build compiles CUDA code: the julia lab's
+    # CPU path renders its cases either way, and nvcc was a third of its build.
+    if [[ ! -e /dev/nvidiactl ]]; then
+        caches=$(find "$work" -name CMakeCache.txt)
+        [[ -n $caches ]] || fail "no configured build in $work"
+        ! grep -l '^GFX_CUDA:BOOL=ON' $caches || fail "a build compiled CUDA on a machine without a GPU"
+        grep -l '^GFX_CUDA:BOOL=OFF' $caches | grep -q /submissions/ || fail "the stubs' build was not configured without CUDA"
+    fi
     ;;
 solutions_full)
     "$grader" grade "$src/solutions" --work "$work" --out "$tmp/out" >"$tmp/log" 2>&1

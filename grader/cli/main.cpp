@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
         sub->add_flag("--no-hidden", common.no_hidden, "Leave out the hidden cases");
         sub->add_flag("--rlimits-only", common.grade.force_rlimits_only, "Do not use bubblewrap (resource limits only)");
         sub->add_option("-j,--jobs", common.grade.jobs, "Cases (or submissions, for batch) run at once");
+        sub->add_option("--cuda", common.grade.cuda,
+                        "Compile the labs' CUDA code: auto (where this machine has an NVIDIA GPU), on, off")
+            ->check(CLI::IsMember({"auto", "on", "off"}));
         sub->add_flag("--quiet", common.quiet, "No progress and no table");
     };
 

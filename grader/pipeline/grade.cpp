@@ -153,6 +153,13 @@ std::vector<std::string> case_arguments(const CaseSpec& spec) {
     return args;
 }
 
+bool builds_cuda(const GradeOptions& o) {
+    if (o.cuda == "on") return true;
+    if (o.cuda == "off") return false;
+    std::error_code ec;
+    return fs::exists("/dev/nvidiactl", ec);
+}
+
 namespace {
 
 std::vector<std::string> configure_command(const GradeOptions& o, const fs::path& build_dir,
@@ -167,7 +174,8 @@ std::vector<std::string> configure_command(const GradeOptions& o, const fs::path
             "-DGFX_SOLUTIONS_ROOT=" + (solutions ? o.solutions_root.string() : (build_dir / "no-solutions").string()),
             std::string("-DGFX_BUILD_SOLUTIONS=") + (solutions ? "ON" : "OFF"),
             "-DGFX_SUBMISSION_DIR=" + submission_dir.string(), "-DGFX_LABS=" + (lab_list.empty() ? "none" : lab_list),
-            "-DGFX_PREBUILT_FRAMEWORK=" + prebuilt_framework.string()};
+            "-DGFX_PREBUILT_FRAMEWORK=" + prebuilt_framework.string(),
+            std::string("-DGFX_CUDA=") + (builds_cuda(o) ? "ON" : "OFF")};
 }
 
 std::mutex& build_mutex() {

@@ -29,7 +29,14 @@ struct GradeOptions {
     int jobs = 1;                           // cases run at once
     int build_jobs = 2;
     bool force_rlimits_only = false;        // for tests of the fallback
+    // Whether the builds compile the labs' CUDA code: "auto" does where this
+    // machine has an NVIDIA GPU (/dev/nvidiactl), the only place that code
+    // can run; elsewhere the labs' CPU paths render every case either way.
+    std::string cuda = "auto";              // auto, on, off
 };
+
+// Whether the builds of `options` compile CUDA code (GradeOptions::cuda).
+bool builds_cuda(const GradeOptions& options);
 
 // Fills repo-relative defaults for the paths left empty.
 void resolve_defaults(GradeOptions& options);
