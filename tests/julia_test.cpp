@@ -15,7 +15,9 @@ TEST_CASE("julia: the solution is not built here (a student release)", "[julia][
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gfx/manifest.h>
@@ -262,6 +264,49 @@ TEST_CASE("julia: the volume is rebuilt for a new c or resolution, never for a c
     s.use_volume = false;
     cpu.render(s);
     CHECK(cpu.volume_builds() == 3);
+}
+
+// same_volume decides for the CPU and the GPU renderer alike (julia_host.cu
+// calls it before build_volume): each parameter the volume's samples depend on
+// must make it false, and each one they do not depend on must leave it true.
+TEST_CASE("julia: same_volume: c, slice, iterations, escape, power, resolution and layout; never camera or march",
+          "[julia]") {
+    auto frame = [](std::map<std::string, std::string> extra) {
+        gfx::RenderRequest r;
+        r.width = 24;
+        r.height = 16;
+        r.params.set("mode", "volume");
+        r.params.set("volume", "24");
+        for (const auto& [k, v] : extra) r.params.set(k, v);
+        return frame_settings(r);
+    };
+    const FrameSettings base = frame({});
+    CHECK(same_volume(base, frame({})));
+    for (const auto& [key, value] :
+         std::vector<std::pair<std::string, std::string>>{{"c", "-0.2,0.6,0.2,0.25"}, {"tilt", "10"}, {"offset", "0.1"},
+                                                          {"iterations", "11"}, {"escape", "5"}, {"power", "3"},
+                                                          {"volume", "25"}, {"layout", "strided"}}) {
+        INFO(key << "=" << value << " needs another volume");
+        CHECK_FALSE(same_volume(base, frame({{key, value}})));
+    }
+    for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+             {"yaw", "50"}, {"pitch", "-10"}, {"distance", "3"}, {"fov", "60"}, {"eye", "1,2,3"}, {"target", "0.1,0,0"},
+             {"step", "0.5"}, {"epsilon", "1e-4"}, {"max_steps", "50"}, {"normal_step", "0.01"},
+             {"colour", "grey"}, {"shadows", "true"}}) {
+        INFO(key << "=" << value << " keeps the volume");
+        CHECK(same_volume(base, frame({{key, value}})));
+    }
+    FrameSettings resized = base;
+    resized.view.width = 640;
+    resized.view.height = 480;
+    CHECK(same_volume(base, resized));
+    // The renderer follows it: a slice change rebuilds, a camera move does not.
+    CpuRenderer cpu;
+    cpu.render(base);
+    cpu.render(frame({{"yaw", "50"}, {"step", "0.5"}}));
+    CHECK(cpu.volume_builds() == 1);
+    cpu.render(frame({{"yaw", "50"}, {"tilt", "10"}}));
+    CHECK(cpu.volume_builds() == 2);
 }
 
 TEST_CASE("julia: bad parameters name themselves", "[julia]") {

@@ -19,6 +19,7 @@
 //    case's tolerance.
 // Prints a table; the last line is one JSON object with every number.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -177,6 +178,97 @@ FrameCount count_direct_frame(const FrameSettings& s) {
     return out;
 }
 
+// A volume field that counts its calls (texture fetches) per pixel.
+struct CountingVolumeField {
+    VolumeField<GpuTexture3D> field;
+    unsigned long long* calls;
+    int width;
+    __device__ float operator()(Vec3 p) const {
+        const int x = blockIdx.x * blockDim.x + threadIdx.x, row = blockIdx.y * blockDim.y + threadIdx.y;
+        calls[static_cast<long long>(row) * width + x] += 1;
+        return field(p);
+    }
+};
+__global__ void counting_volume_render(CountingVolumeField field, View view, RenderSettings s, std::uint32_t* pixels) {
+    render_thread(ThreadIndex::current(), field, view, s, pixels);
+}
+
+// The distance and field scenes' work on the GPU (the lab runs them on the
+// CPU only): the same bodies, to compare the device's arithmetic with the host's.
+__global__ void distance_scene_kernel(Fractal f, int width, int height, float plane, float scale,
+                                      std::uint32_t* pixels) {
+    const int x = blockIdx.x * blockDim.x + threadIdx.x, row = blockIdx.y * blockDim.y + threadIdx.y;
+    if (x >= width || row >= height) return;
+    pixels[row * width + x] = pack_rgba8(distance_pixel(f, x, row, width, height, plane, scale));
+}
+__global__ void field_volume_kernel(Fractal f, VolumeGrid g, bool strided, float* out) {
+    if (strided) volume_strided(ThreadIndex::current(), f, g, out);
+    else volume_coalesced(ThreadIndex::current(), f, g, out);
+}
+
+// A volume of the bench's own behind a texture object, built as julia_host.cu
+// builds the renderer's (the coalesced kernel, a 3D cudaArray, trilinear).
+struct BenchVolume {
+    float* linear = nullptr;
+    cudaArray_t array = nullptr;
+    cudaTextureObject_t texture = 0;
+    VolumeGrid grid;
+    BenchVolume(const Fractal& f, VolumeGrid g) : grid(g) {
+        const std::size_t count = std::size_t(g.nx) * g.ny * g.nz;
+        JULIA_CUDA_CHECK(cudaMalloc(&linear, count * sizeof(float)));
+        const Dim3 b = volume_block(), n = volume_blocks(g, false);
+        field_volume_kernel<<<dim3(n.x, n.y, n.z), dim3(b.x, b.y, b.z)>>>(f, g, false, linear);
+        JULIA_CUDA_CHECK(cudaGetLastError());
+        const cudaChannelFormatDesc channel = cudaCreateChannelDesc<float>();
+        const cudaExtent extent = make_cudaExtent(std::size_t(g.nx), g.ny, g.nz);
+        JULIA_CUDA_CHECK(cudaMalloc3DArray(&array, &channel, extent));
+        cudaMemcpy3DParms copy = {};
+        copy.srcPtr = make_cudaPitchedPtr(linear, g.nx * sizeof(float), g.nx, g.ny);
+        copy.dstArray = array;
+        copy.extent = extent;
+        copy.kind = cudaMemcpyDeviceToDevice;
+        JULIA_CUDA_CHECK(cudaMemcpy3D(&copy));
+        cudaResourceDesc resource = {};
+        resource.resType = cudaResourceTypeArray;
+        resource.res.array.array = array;
+        cudaTextureDesc desc = {};
+        desc.addressMode[0] = desc.addressMode[1] = desc.addressMode[2] = cudaAddressModeClamp;
+        desc.filterMode = cudaFilterModeLinear;
+        desc.readMode = cudaReadModeElementType;
+        JULIA_CUDA_CHECK(cudaCreateTextureObject(&texture, &resource, &desc, nullptr));
+    }
+    ~BenchVolume() {
+        cudaDestroyTextureObject(texture);
+        cudaFreeArray(array);
+        cudaFree(linear);
+    }
+    BenchVolume(const BenchVolume&) = delete;
+    BenchVolume& operator=(const BenchVolume&) = delete;
+    GpuTexture3D gpu_texture() const { return {texture, grid.nx, grid.ny, grid.nz}; }
+};
+
+// Texture fetches per frame of volume marching (each VolumeField call is one
+// trilinear fetch).
+double count_volume_frame(const FrameSettings& s, const BenchVolume& v) {
+    const long long n = static_cast<long long>(s.view.width) * s.view.height;
+    unsigned long long* calls = nullptr;
+    std::uint32_t* pixels = nullptr;
+    JULIA_CUDA_CHECK(cudaMalloc(&calls, n * 8));
+    JULIA_CUDA_CHECK(cudaMalloc(&pixels, n * 4));
+    JULIA_CUDA_CHECK(cudaMemset(calls, 0, n * 8));
+    CountingVolumeField field{VolumeField<GpuTexture3D>{v.gpu_texture()}, calls, s.view.width};
+    const Dim3 b = render_block(), g = render_blocks(s.view);
+    counting_volume_render<<<dim3(g.x, g.y), dim3(b.x, b.y)>>>(field, s.view, s.render, pixels);
+    JULIA_CUDA_CHECK(cudaGetLastError());
+    std::vector<unsigned long long> c(n);
+    JULIA_CUDA_CHECK(cudaMemcpy(c.data(), calls, n * 8, cudaMemcpyDeviceToHost));
+    double total = 0;
+    for (unsigned long long k : c) total += double(k);
+    JULIA_CUDA_CHECK(cudaFree(calls));
+    JULIA_CUDA_CHECK(cudaFree(pixels));
+    return total;
+}
+
 // ---- timed kernels: the render kernel at several block shapes ---------------------------------------
 
 __global__ void direct_kernel(Fractal f, View view, RenderSettings s, std::uint32_t* pixels) {
@@ -191,10 +283,10 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
-FrameSettings hd_frame(bool volume, int n) {
+FrameSettings hd_frame(bool volume, int n, int width = 1920, int height = 1080) {
     gfx::RenderRequest r;
-    r.width = 1920;
-    r.height = 1080;
+    r.width = width;
+    r.height = height;
     r.params.set("mode", volume ? "volume" : "direct");
     r.params.set("volume", std::to_string(n));
     r.params.set("max_steps", "256");
@@ -363,34 +455,147 @@ int main(int argc, char** argv) {
                         count.iterations, flops);
     }
 
+    // ---- frames at several resolutions: direct against volume marching (256^3 and 512^3)
+    std::printf("\n%-10s %-14s %9s %9s %7s %9s %11s %11s\n", "frame", "march", "ms", "floor ms", "ratio",
+                "ns/pixel", "calls/pixel", "iters/call");
+    {
+        const FrameSettings base = hd_frame(false, 256);
+        BenchVolume v256(base.fractal, {256, 256, 256}), v512(base.fractal, {512, 512, 512});
+        struct Res {
+            int w, h;
+        };
+        for (Res res : {Res{640, 360}, Res{1280, 720}, Res{1920, 1080}, Res{3840, 2160}}) {
+            const FrameCount count = count_direct_frame(hd_frame(false, 256, res.w, res.h));
+            std::uint32_t* pixels = nullptr;
+            const long long n = static_cast<long long>(res.w) * res.h;
+            JULIA_CUDA_CHECK(cudaMalloc(&pixels, n * 4));
+            for (int variant = 0; variant < 3; ++variant) {
+                const BenchVolume* v = variant == 1 ? &v256 : variant == 2 ? &v512 : nullptr;
+                const FrameSettings s = hd_frame(v != nullptr, v ? v->grid.nx : 256, res.w, res.h);
+                const double calls = v ? count_volume_frame(s, *v) : count.calls;
+                const double flops =
+                    v ? calls * (flops_per_step + 20) + double(n) * flops_per_pixel : count.flops();
+                const double floor_ms = flops / (tflops * 1e12) * 1e3;
+                const Dim3 b = render_block(), g = render_blocks(s.view);
+                CudaTimer timer;
+                std::vector<double> times;
+                for (int run = 0; run < (quick ? 4 : 11); ++run) {
+                    timer.start();
+                    if (v) volume_kernel_bench<<<dim3(g.x, g.y), dim3(b.x, b.y)>>>(v->gpu_texture(), s.view, s.render, pixels);
+                    else direct_kernel<<<dim3(g.x, g.y), dim3(b.x, b.y)>>>(s.fractal, s.view, s.render, pixels);
+                    JULIA_CUDA_CHECK(cudaGetLastError());
+                    timer.stop();
+                    const double ms = timer.milliseconds();
+                    if (run > 0) times.push_back(ms);  // the first is the warm-up
+                }
+                const double ms = median(times);
+                const std::string march = v ? "volume " + std::to_string(v->grid.nx) + "^3" : "direct";
+                const std::string size = std::to_string(res.w) + "x" + std::to_string(res.h);
+                std::printf("%-10s %-14s %9.3f %9.3f %7.2f %9.3f %11.1f %11.2f\n", size.c_str(), march.c_str(), ms,
+                            floor_ms, ms / floor_ms, ms * 1e6 / double(n), calls / double(n),
+                            v ? 0.0 : count.iterations / count.calls);
+                out["frames"][size][march] = {{"ms", ms},       {"floor_ms", floor_ms},
+                                              {"flops", flops}, {"calls", calls},
+                                              {"iterations", v ? 0.0 : count.iterations}};
+            }
+            JULIA_CUDA_CHECK(cudaFree(pixels));
+        }
+    }
+
     // ---- the cases on both paths
     if (!manifest_path.empty()) {
+        // Every case: julia ones through GpuRenderer (the lab's GPU path), the
+        // distance ones through the same per-pixel body in a kernel, the field
+        // ones as the volume the kernel writes (float values, and the 8-bit
+        // colours the scene maps them to).
         gfx::LabManifest m = gfx::load_manifest(manifest_path);
-        std::printf("\n%-40s %8s %10s %10s %6s\n", "case (CPU vs GPU)", "max", "share>tol", "allowed", "ok");
+        std::printf("\n%-38s %-8s %6s %8s %8s %9s %8s %4s\n", "case (CPU vs GPU)", "scene", "max", "mean", "differ",
+                    "share>tol", "allowed", "ok");
         GpuRenderer gpu;
         bool all_ok = true;
         for (const gfx::CaseSpec& c : m.cases) {
-            if (c.scene != "julia") continue;
             gfx::RenderRequest r;
             r.width = c.width;
             r.height = c.height;
             for (const auto& [k, v] : c.params) r.params.set(k, v);
             const FrameSettings s = frame_settings(r);
-            const gfx::ImageRgba8 a = CpuRenderer().render(s), b = gpu.render_to_image(s);
+            gfx::ImageRgba8 a, b;
+            nlohmann::json extra;
+            if (c.scene == "julia") {
+                a = CpuRenderer().render(s);
+                b = gpu.render_to_image(s);
+            } else if (c.scene == "distance") {
+                const float plane = float(r.params.get_double("plane", 0.0)), scale = float(r.params.get_double("scale", 0.5));
+                const int w = s.view.width, h = s.view.height;
+                a = gfx::ImageRgba8(w, h);
+                b = gfx::ImageRgba8(w, h);
+                auto* host = reinterpret_cast<std::uint32_t*>(a.pixels().data());
+                for (int row = 0; row < h; ++row)
+                    for (int x = 0; x < w; ++x)
+                        host[row * w + x] = pack_rgba8(distance_pixel(s.fractal, x, row, w, h, plane, scale));
+                std::uint32_t* dev = nullptr;
+                JULIA_CUDA_CHECK(cudaMalloc(&dev, std::size_t(w) * h * 4));
+                distance_scene_kernel<<<dim3((w + 15) / 16, (h + 15) / 16), dim3(16, 16)>>>(s.fractal, w, h, plane, scale, dev);
+                JULIA_CUDA_CHECK(cudaGetLastError());
+                JULIA_CUDA_CHECK(cudaMemcpy(b.pixels().data(), dev, std::size_t(w) * h * 4, cudaMemcpyDeviceToHost));
+                JULIA_CUDA_CHECK(cudaFree(dev));
+            } else if (c.scene == "field") {
+                const VolumeGrid& g = s.grid;
+                const std::vector<float> host = cpu_build_volume(s.fractal, g, s.strided);
+                const std::size_t count = host.size();
+                float* dev = nullptr;
+                JULIA_CUDA_CHECK(cudaMalloc(&dev, count * 4));
+                JULIA_CUDA_CHECK(cudaMemset(dev, 0xff, count * 4));  // NaN: a sample never written shows
+                const Dim3 blk = volume_block(), n = volume_blocks(g, s.strided);
+                field_volume_kernel<<<dim3(n.x, n.y, n.z), dim3(blk.x, blk.y, blk.z)>>>(s.fractal, g, s.strided, dev);
+                JULIA_CUDA_CHECK(cudaGetLastError());
+                std::vector<float> got(count);
+                JULIA_CUDA_CHECK(cudaMemcpy(got.data(), dev, count * 4, cudaMemcpyDeviceToHost));
+                JULIA_CUDA_CHECK(cudaFree(dev));
+                double worst_abs = 0, worst_rel = 0;
+                long long differ = 0, unwritten = 0;
+                a = gfx::ImageRgba8(int(count), 1);
+                b = gfx::ImageRgba8(int(count), 1);
+                for (std::size_t i = 0; i < count; ++i) {
+                    if (got[i] != got[i]) ++unwritten;
+                    const double d = std::fabs(double(got[i]) - double(host[i]));
+                    if (got[i] != host[i]) ++differ;
+                    worst_abs = std::max(worst_abs, d);
+                    if (host[i] != 0) worst_rel = std::max(worst_rel, d / std::fabs(double(host[i])));
+                    const float scale = float(r.params.get_double("scale", 0.5));
+                    const Vec3 p = distance_colour(host[i], scale), q = distance_colour(got[i], scale);
+                    a.pixels()[i] = {std::uint8_t(to_unorm8(p.x)), std::uint8_t(to_unorm8(p.y)), std::uint8_t(to_unorm8(p.z)), 255};
+                    b.pixels()[i] = {std::uint8_t(to_unorm8(q.x)), std::uint8_t(to_unorm8(q.y)), std::uint8_t(to_unorm8(q.z)), 255};
+                }
+                extra = {{"samples", double(count)}, {"samples_differ", double(differ)}, {"unwritten", double(unwritten)},
+                         {"max_abs", worst_abs}, {"max_rel", worst_rel}};
+                std::printf("  %s: %lld of %zu samples differ, max |d| %.3g, max relative %.3g, unwritten %lld\n",
+                            c.name.c_str(), differ, count, worst_abs, worst_rel, unwritten);
+            } else {
+                continue;
+            }
             int worst = 0;
-            long long over = 0;
+            long long over = 0, differ = 0;
+            double sum = 0;
             for (std::size_t i = 0; i < a.pixels().size(); ++i) {
                 const gfx::Rgba8 &p = a.pixels()[i], &q = b.pixels()[i];
-                int d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+                const int dr = std::abs(p.r - q.r), dg = std::abs(p.g - q.g), db = std::abs(p.b - q.b);
+                const int d = std::max({dr, dg, db});
                 worst = std::max(worst, d);
+                sum += dr + dg + db;
+                differ += d > 0;
                 if (d > c.tolerance.tolerance) ++over;
             }
-            const double share = double(over) / double(a.pixels().size());
+            const double px = double(a.pixels().size());
+            const double share = double(over) / px, mean = sum / (3 * px);
             const bool ok = share <= c.tolerance.max_fail_share;
             all_ok = all_ok && ok;
-            std::printf("%-40s %8d %10.4f %10.4f %6s\n", c.name.c_str(), worst, share, c.tolerance.max_fail_share,
-                        ok ? "yes" : "NO");
-            out["cases"][c.name] = {{"max", worst}, {"share", share}, {"ok", ok}};
+            std::printf("%-38s %-8s %6d %8.4f %8.4f %9.4f %8.4f %4s\n", c.name.c_str(), c.scene.c_str(), worst, mean,
+                        double(differ) / px, share, c.tolerance.max_fail_share, ok ? "yes" : "NO");
+            nlohmann::json row = {{"scene", c.scene}, {"max", worst},       {"mean", mean}, {"differ", double(differ) / px},
+                                  {"share", share},   {"tolerance", c.tolerance.tolerance}, {"ok", ok}};
+            if (!extra.is_null()) row["volume"] = extra;
+            out["cases"][c.name] = row;
         }
         out["cases_ok"] = all_ok;
     }

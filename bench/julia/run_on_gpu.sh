@@ -1,37 +1,99 @@
 #!/bin/bash
 # The julia lab's GPU measurements and checks, in one call of the device tool:
 #   here:  bench/julia/pack.sh build/default .julia-device/pack.tar.xz
-#   there: bash bench/julia/run_on_gpu.sh .julia-device/pack.tar.xz   ($OUT collects the results)
-# 1. nvidia-smi; 2. bench-julia (ceilings, volume kernels, 1920x1080 frames,
-# every case CPU vs GPU); 3. test-julia (its GPU agreement test runs there);
-# 4. the sweep with GPU rows; 5. the CUDA-OpenGL window under Xvfb with
-# NVIDIA's GLX (__GLX_VENDOR_LIBRARY_NAME=nvidia).
+#          cp bench/julia/run_on_gpu.sh .julia-device/   (the call sends the main checkout)
+#   there: bash .julia-device/run_on_gpu.sh .julia-device/pack.tar.xz [STEPS]
+# STEPS (default all): probe bench test rlimit sanitize student sweep interop.
+# Results under $OUT: log.txt (everything), bench.json (bench-julia's last line),
+# sweep.csv/.md/.svg. Each step has its own time limit, so one that hangs
+# leaves the rest to run.
 set -u
 pack=${1:?pack}
+steps=${2:-probe bench test rlimit sanitize student sweep interop}
 OUT=${OUT:-/tmp/julia-out}
 mkdir -p "$OUT" /tmp/jp
+exec > >(tee -a "$OUT/log.txt") 2>&1
 tar -xJf "$pack" -C /tmp/jp
-export LD_LIBRARY_PATH=/tmp/jp/lib
+want() { [[ " $steps " == *" $1 "* ]]; }
+step() { echo; echo "=== $* ($(date -u +%H:%M:%S))"; }
+
+step probe
+head -2 /etc/os-release; ldd --version | head -1; uname -r; nproc
+nvidia-smi --query-gpu=name,clocks.sm,clocks.max.sm,clocks.mem,memory.total,driver_version,utilization.gpu,temperature.gpu,power.draw --format=csv
+ls /dev/nvidia* | tr '\n' ' '; echo
+echo "LD_LIBRARY_PATH=${LD_LIBRARY_PATH:-}"
+ldconfig -p | grep -E 'libcuda\.so|libGLX\.so|libGLX_nvidia|libEGL_nvidia|libGL\.so' | head
+for t in nvcc cmake Xvfb compute-sanitizer ncu; do printf '%s: %s\n' "$t" "$(command -v $t || echo none)"; done
+
+export LD_LIBRARY_PATH=/tmp/jp/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 ldconfig -p | grep -q 'libGLX.so.0 ' || export LD_LIBRARY_PATH=$LD_LIBRARY_PATH:/tmp/jp/glvnd
+# The binaries need glibc 2.34; where the machine's is older, Debian's own
+# runs them through its loader.
+run=()
+if ! /tmp/jp/bin/solution-julia --list > /dev/null 2> /tmp/probe.err; then
+    cat /tmp/probe.err
+    if grep -q GLIBC /tmp/probe.err; then
+        run=(/tmp/jp/glibc/ld-linux-x86-64.so.2 --library-path "/tmp/jp/glibc:$LD_LIBRARY_PATH")
+        echo "using Debian's glibc through its loader"
+    fi
+fi
 # The binaries read lab.toml where they were built.
-mkdir -p /work/wt/julia/labs/julia && cp /tmp/jp/lab.toml /work/wt/julia/labs/julia/
-{
-    nvidia-smi --query-gpu=name,clocks.sm,clocks.max.sm,clocks.mem,memory.total,driver_version,utilization.gpu --format=csv
-    nproc; uptime
-} 2>&1 | tee "$OUT/machine.txt"
-/tmp/jp/bin/bench-julia --manifest /tmp/jp/lab.toml 2>&1 | tee "$OUT/bench.txt"
-/tmp/jp/bin/test-julia 2>&1 | tail -25 | tee "$OUT/test.txt"
-(cd "$OUT" && /tmp/jp/bin/solution-julia --sweep sweep --size 320x240 > sweep_stdout.txt 2>&1; tail -5 sweep_stdout.txt)
-cp "$OUT"/sweep/sweep.* "$OUT"/ 2>/dev/null; rm -rf "$OUT/sweep"
-{
+manifest=$(cat /tmp/jp/manifest_path.txt)
+mkdir -p "$(dirname "$manifest")" && cp /tmp/jp/lab.toml "$manifest"
+bin=/tmp/jp/bin
+
+if want bench; then
+    step bench-julia
+    timeout 300 "${run[@]}" $bin/bench-julia --manifest /tmp/jp/lab.toml | tee /tmp/bench.txt
+    echo "bench rc ${PIPESTATUS[0]}"
+    tail -1 /tmp/bench.txt > "$OUT/bench.json"
+fi
+if want test; then
+    step test-julia
+    timeout 150 "${run[@]}" $bin/test-julia 2>&1 | tail -40; echo "test rc ${PIPESTATUS[0]}"
+fi
+if want rlimit; then
+    # The grader's sandbox bounds a run's address space (RLIMIT_AS) unless the
+    # case asks for the GPU: does CUDA start under the 2 GiB a case gets?
+    for limit in unlimited 2097152 16777216; do
+        step "device=gpu under ulimit -v $limit"
+        (ulimit -v $limit; timeout 60 "${run[@]}" $bin/solution-julia --scene julia --size 32x24 --param device=gpu \
+            --out /tmp/rlimit.png 2>&1 | tail -3; echo "rc ${PIPESTATUS[0]}")
+    done
+fi
+if want student; then
+    step "student variant on the GPU (expects exit 3 naming the stubs)"
+    for mode in direct volume; do
+        timeout 60 "${run[@]}" $bin/lab-julia --scene julia --size 64x48 --param device=gpu --param mode=$mode \
+            --param volume=24 --out /tmp/student.png 2>&1 | tail -12
+        echo "student $mode rc ${PIPESTATUS[0]}"
+    done
+fi
+if want sanitize && command -v compute-sanitizer > /dev/null; then
+    for tool in memcheck initcheck; do
+        for mode in direct volume; do
+            step "compute-sanitizer $tool, $mode"
+            timeout 45 compute-sanitizer --tool $tool --error-exitcode 9 "${run[@]}" $bin/solution-julia --scene julia \
+                --size 64x48 --param device=gpu --param mode=$mode --param volume=24 --out /tmp/san.png 2>&1 | tail -6
+            echo "sanitizer rc ${PIPESTATUS[0]}"
+        done
+    done
+fi
+if want sweep; then
+    step "sweep 320x240, CPU and GPU rows"
+    (cd /tmp && timeout 150 "${run[@]}" $bin/solution-julia --sweep /tmp/sweep --size 320x240 2>&1 | tail -5)
+    cp /tmp/sweep/sweep.* "$OUT"/ 2>/dev/null
+fi
+if want interop; then
+    step "CUDA-OpenGL window under Xvfb, NVIDIA GLX"
     export __GLX_VENDOR_LIBRARY_NAME=nvidia XKB_CONFIG_ROOT=/tmp/jp/share/xkb
-    # Xvfb runs xkbcomp from its built-in /usr/bin; fonts from its built-ins.
-    [ -x /usr/bin/xkbcomp ] || cp /tmp/jp/bin/xkbcomp /usr/bin/xkbcomp
+    [ -x /usr/bin/xkbcomp ] || cp $bin/xkbcomp /usr/bin/xkbcomp
     mkdir -p /tmp/.X11-unix
-    /tmp/jp/bin/Xvfb :57 -screen 0 640x480x24 -fp built-ins -xkbdir /tmp/jp/share/xkb +extension GLX > /tmp/xvfb.log 2>&1 &
+    "${run[@]}" $bin/Xvfb :57 -screen 0 640x480x24 -fp built-ins -xkbdir /tmp/jp/share/xkb +extension GLX > /tmp/xvfb.log 2>&1 &
     xpid=$!
-    sleep 2
+    sleep 3
     echo "--- Xvfb log"; cat /tmp/xvfb.log
-    DISPLAY=:57 timeout 120 /tmp/jp/bin/bench-julia --interop; echo "interop rc $?"
+    DISPLAY=:57 timeout 90 "${run[@]}" $bin/bench-julia --interop; echo "interop rc $?"
     kill $xpid
-} 2>&1 | tee "$OUT/interop.txt"
+fi
+step done
