@@ -67,21 +67,27 @@ struct GpuRenderer::State {
     float volume_ms = 0, render_ms = 0;
     CudaTimer timer;
 
-    void free_volume() {
-        if (texture) cudaDestroyTextureObject(texture);
-        if (array) cudaFreeArray(array);
-        if (linear) cudaFree(linear);
+    // Frees the volume. Each call's result is checked (a failure throws),
+    // except from the destructor (check = false), which must not throw.
+    void free_volume(bool check = true) {
+        const cudaError_t texture_destroyed = texture ? cudaDestroyTextureObject(texture) : cudaSuccess;
+        const cudaError_t array_freed = array ? cudaFreeArray(array) : cudaSuccess;
+        const cudaError_t linear_freed = linear ? cudaFree(linear) : cudaSuccess;
         texture = 0;
         array = nullptr;
         linear = nullptr;
         have_volume = false;
+        if (!check) return;
+        JULIA_CUDA_CHECK(texture_destroyed);
+        JULIA_CUDA_CHECK(array_freed);
+        JULIA_CUDA_CHECK(linear_freed);
     }
     void build_volume(const FrameSettings& s);
 };
 
 GpuRenderer::GpuRenderer() : state_(std::make_unique<State>()) {}
 GpuRenderer::~GpuRenderer() {
-    state_->free_volume();
+    state_->free_volume(false);
     if (image_pixels_) cudaFree(image_pixels_);
 }
 int GpuRenderer::volume_builds() const { return state_->builds; }
