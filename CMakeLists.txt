@@ -23,6 +23,19 @@ if(GFX_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
     # framework's objects between them.
     set(CMAKE_CXX_COMPILER_LAUNCHER "${GFX_CCACHE}")
 endif()
+# mold links an executable in a fraction of ld.bfd's time (0.7 s against 3.7 s
+# wall for test-pipeline, on a loaded 2-core machine), and the test suite links
+# some sixty of them in each of its builds; the grader links every submission.
+option(GFX_MOLD "Link with mold where it is installed" ON)
+find_program(GFX_MOLD_PROGRAM mold)
+if(GFX_MOLD AND GFX_MOLD_PROGRAM)
+    include(CheckLinkerFlag)
+    check_linker_flag(CXX "-fuse-ld=mold" GFX_LINKER_MOLD_WORKS)
+    if(GFX_LINKER_MOLD_WORKS)
+        # Not for nvcc's links (bench-julia): it does not take the flag.
+        add_link_options($<$<LINK_LANGUAGE:CXX>:-fuse-ld=mold> $<$<LINK_LANGUAGE:C>:-fuse-ld=mold>)
+    endif()
+endif()
 option(GFX_BUILD_TESTS "Build the test suite" ON)
 option(GFX_BUILD_GRADER "Build gfx-grade" ON)
 if(EXISTS "${GFX_SOLUTIONS_ROOT}")

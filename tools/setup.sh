@@ -10,7 +10,7 @@ BUILD_PACKAGES=(
     nlohmann-json3-dev libcli11-dev libfmt-dev catch2
     libglfw3-dev libgl-dev libegl-dev libosmesa6-dev
     libgl1-mesa-dri libegl-mesa0
-    bubblewrap ccache unzip libssl-dev libopenexr-dev
+    bubblewrap ccache mold unzip libssl-dev libopenexr-dev
 )
 TEST_PACKAGES=(
     xvfb xauth python3-numpy python3-skimage python3-pil chromium
