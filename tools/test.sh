@@ -68,9 +68,25 @@ if [[ ${GFX_TEST_STAGE:-} == asan-build ]]; then  # the background build below
     exit
 fi
 
+# Where the time goes, one line per stage at the end (and as each ends), so
+# that CI's log says what to shorten; ctest's per-test times go to
+# build/ci/ctest-junit.xml.
+stage_times=() stage_start=$SECONDS
+stage_done() {
+    stage_times+=("$(printf '%-34s %5d s' "$1" $((SECONDS - stage_start)))")
+    echo "tools/test.sh: ${stage_times[-1]}"
+    stage_start=$SECONDS
+}
+print_stage_times() {
+    echo "tools/test.sh: where the time went"
+    printf '  %s\n' "${stage_times[@]}" "$(printf '%-34s %5d s' total "$SECONDS")"
+}
+
 tools/setup.sh --test
+stage_done "packages (tools/setup.sh)"
 cmake --preset ci >/dev/null
 cmake --build --preset ci -j "$jobs"
+stage_done "configure and build (preset ci)"
 if [[ $# -gt 0 ]]; then
     exec ctest --preset ci -j "$jobs" "$@"
 fi
@@ -94,10 +110,15 @@ stop_asan_build() {
 }
 trap stop_asan_build EXIT
 
-ctest --preset ci -j "$jobs"
+ctest --preset ci -j "$jobs" --output-junit ctest-junit.xml
+stage_done "ctest (preset ci)"
 rc=0
 wait "$asan_pid" || rc=$?
 cat "$asan_log"
 [[ $rc == 0 ]] || { echo "tools/test.sh: the background build (sanitizers, portability legs) failed (exit $rc)"; exit "$rc"; }
+stage_done "rest of the sanitizer and legs build"
 ctest --preset asan-ci -j "$jobs"
+stage_done "ctest (preset asan-ci)"
 legs_test
+stage_done "portability legs' tests"
+print_stage_times
