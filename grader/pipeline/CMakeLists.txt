@@ -6,7 +6,7 @@ add_library(gfx_grader_pipeline STATIC archive.cpp batch.cpp case_runner.cpp gra
 target_include_directories(gfx_grader_pipeline PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(gfx_grader_pipeline
     PUBLIC gfx::framework gfx_grader_report
-    PRIVATE gfx_grader_sandbox gfx_metrics nlohmann_json::nlohmann_json fmt::fmt
+    PRIVATE gfx_grader_sandbox gfx_metrics nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus
             Threads::Threads PkgConfig::CRYPTO)
 # The grader's own copy of gfxlabs when --repo is not given.
 target_compile_definitions(gfx_grader_pipeline PRIVATE GFX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

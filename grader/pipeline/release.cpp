@@ -4,10 +4,10 @@
 #include <gfx/image.h>
 
 #include <nlohmann/json.hpp>
+#include <toml++/toml.h>
 
 #include <iterator>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -117,30 +117,99 @@ void check_release(const fs::path& staging, const HiddenCases& hidden, const std
     if (fs::exists(staging / "solutions")) throw std::runtime_error("release: solutions/ was copied");
 }
 
+// The line (1-based) of every table header in `table`'s subtree: the tables
+// that are not inline ([x], [[x]], [x.y], and those dotted keys make).
+void header_lines(const toml::table& table, std::set<std::size_t>& lines) {
+    for (auto&& [key, node] : table) {
+        if (const toml::table* t = node.as_table(); t && !t->is_inline()) {
+            lines.insert(t->source().begin.line);
+            header_lines(*t, lines);
+        } else if (const toml::array* a = node.as_array(); a && a->is_array_of_tables()) {
+            for (const toml::node& element : *a) {
+                lines.insert(element.source().begin.line);
+                header_lines(*element.as_table(), lines);
+            }
+        }
+    }
+}
+
+bool is_blank(const std::string& line) { return line.find_first_not_of(" \t\r") == std::string::npos; }
+
+bool is_comment(const std::string& line) {
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    return first != std::string::npos && line[first] == '#';
+}
+
+// The lines (1-based, first and last) of one hidden case in `lines`: from
+// the comment lines directly above its [[case]] header (its own comment) to
+// the last key of the case and of its sub-tables ([case.params]), before the
+// next header that is not one of them; comments above that header stay.
+std::pair<std::size_t, std::size_t> case_lines(const std::vector<std::string>& lines, const toml::table& hidden_case,
+                                               const std::set<std::size_t>& all_headers) {
+    std::set<std::size_t> own{hidden_case.source().begin.line};
+    header_lines(hidden_case, own);
+    std::size_t first = *own.begin(), last = lines.size();
+    for (std::size_t h : all_headers)
+        if (h > first && !own.count(h)) {
+            last = h - 1;
+            break;
+        }
+    while (last > first && (is_blank(lines[last - 1]) || is_comment(lines[last - 1]))) --last;
+    while (first > 1 && is_comment(lines[first - 2])) --first;
+    return {first, last};
+}
+
+// The text without the lines of its hidden [[case]] tables (case_lines).
+std::string cut_hidden_cases(const std::string& text, const toml::table& doc) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    std::set<std::size_t> all_headers;
+    header_lines(doc, all_headers);
+    std::vector<bool> drop(lines.size() + 2, false);  // 1-based
+    for (const toml::node& element : *doc["case"].as_array()) {
+        const toml::table* c = element.as_table();
+        if (!c || !(*c)["hidden"].value_or(false)) continue;
+        auto [first, last] = case_lines(lines, *c, all_headers);
+        for (std::size_t l = first; l <= last; ++l) drop[l] = true;
+        // One blank line where the case was, not two.
+        std::size_t before = first - 1;
+        while (before > 0 && drop[before]) --before;
+        if (last < lines.size() && is_blank(lines[last]) && (before == 0 || is_blank(lines[before - 1])))
+            drop[last + 1] = true;
+    }
+    std::string out;
+    for (std::size_t l = 1; l <= lines.size(); ++l)
+        if (!drop[l]) out += lines[l - 1] + "\n";
+    return out;
+}
 
 }  // namespace
 
-std::string strip_hidden_cases(const std::string& toml_text, const std::string& /*source*/) {
-    static const std::regex hidden_re(R"(^\s*hidden\s*=\s*true\b)");
-    std::istringstream in(toml_text);
-    std::string line, out, block;
-    bool in_case = false, hidden = false;
-    auto flush = [&] {
-        if (!(in_case && hidden)) out += block;
-        block.clear();
-    };
-    while (std::getline(in, line)) {
-        std::string trimmed = line.substr(line.find_first_not_of(" \t") == std::string::npos ? line.size() : line.find_first_not_of(" \t"));
-        if (trimmed.rfind("[", 0) == 0) {
-            flush();
-            in_case = trimmed.rfind("[[case]]", 0) == 0;
-            hidden = false;
-        }
-        if (in_case && std::regex_search(line, hidden_re)) hidden = true;
-        block += line + "\n";
+std::string strip_hidden_cases(const std::string& toml_text, const std::string& source) {
+    toml::table doc;
+    try {
+        doc = toml::parse(toml_text, source);
+    } catch (const toml::parse_error& e) {
+        throw InputError(source + ": " + std::string(e.description()) + " (line " +
+                         std::to_string(e.source().begin.line) + ")");
     }
-    flush();
-    return out;
+    toml::table visible = doc;  // what the release's manifest must parse to
+    toml::array* cases = visible["case"].as_array();
+    if (!cases) return toml_text;
+    for (std::size_t i = cases->size(); i-- > 0;)
+        if (const toml::table* c = cases->get(i)->as_table(); c && (*c)["hidden"].value_or(false))
+            cases->erase(cases->begin() + static_cast<std::ptrdiff_t>(i));
+    std::string cut = cut_hidden_cases(toml_text, doc);
+    // The text cut keeps comments and order; where the file's layout defeats
+    // it, toml++ writes the manifest itself (comments lost, content exact).
+    try {
+        if (toml::parse(cut, source) == visible) return cut;
+    } catch (const toml::parse_error&) {
+    }
+    std::ostringstream written;
+    written << toml::toml_formatter(visible) << "\n";
+    return written.str();
 }
 
 ReleaseSummary write_release(const GradeOptions& o, const fs::path& dest_arg, bool force) {

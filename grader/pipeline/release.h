@@ -22,7 +22,10 @@ struct ReleaseSummary {
 ReleaseSummary write_release(const GradeOptions& options, const std::filesystem::path& dest, bool force);
 
 // A lab.toml's text without its hidden [[case]] tables, comments and order
-// kept. `source` names the file in messages.
+// kept: toml++ reads it, finds each hidden case and its sub-tables
+// ([case.params]) by their source lines, and the cut is checked by parsing
+// the result (toml++ writes the manifest where the cut does not hold).
+// `source` names the file in messages; throws InputError when it is not TOML.
 std::string strip_hidden_cases(const std::string& toml_text, const std::string& source = "lab.toml");
 
 }  // namespace gfx::grade
