@@ -39,6 +39,11 @@ TEST_CASE("manifest: case patterns", "[manifest]") {
     CHECK(gfx::case_matches("a.b", "a.b"));
     CHECK(gfx::case_matches("a.b", "*"));
     CHECK_FALSE(gfx::case_matches("a.b", "b*"));
+    // A glob is fnmatch(3)'s: '?' and classes too, '*' across dots.
+    CHECK(gfx::case_matches("zbuffer.depth_test.cube", "zbuffer.depth_test.cub?"));
+    CHECK(gfx::case_matches("zbuffer.depth_test.cube", "zbuffer.*"));
+    CHECK(gfx::case_matches("scanline.fill.t1", "scanline.fill.t[0-9]"));
+    CHECK_FALSE(gfx::case_matches("scanline.fill.tx", "scanline.fill.t[0-9]"));
 }
 
 namespace {

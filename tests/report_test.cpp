@@ -297,6 +297,17 @@ TEST_CASE("report: base64 matches RFC 4648's test vectors", "[report]") {
     CHECK(base64_encode(std::string("\xff\x00\x80", 3)) == "/wCA");
 }
 
+TEST_CASE("report: base64 of an input longer than one encoder call (3 MiB)", "[report]") {
+    // The encoder is called per 3 MiB (a multiple of three bytes): the chunks
+    // join without padding between them.
+    const std::string big(std::size_t(3) << 20, 'x');
+    const std::string encoded = base64_encode(big + "fo");
+    REQUIRE(encoded.size() == 4 * (((std::size_t(3) << 20) + 2 + 2) / 3));
+    CHECK(encoded.substr(0, 8) == "eHh4eHh4");
+    CHECK(encoded.substr(encoded.size() - 4) == "Zm8=");
+    CHECK(encoded.find('=') == encoded.size() - 1);
+}
+
 TEST_CASE("report: verdict names read back", "[report]") {
     for (Verdict v : all_verdicts) CHECK(verdict_from_name(verdict_name(v)) == v);
     CHECK_FALSE(verdict_from_name("Passed").has_value());

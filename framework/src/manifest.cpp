@@ -4,6 +4,8 @@
 
 #include <toml++/toml.h>
 
+#include <fnmatch.h>
+
 #include <charconv>
 #include <set>
 
@@ -132,19 +134,11 @@ LabManifest load_manifest(const std::filesystem::path& path) {
 
 bool case_matches(const std::string& name, const std::string& pattern) {
     if (pattern.empty() || pattern == name) return true;
-    if (pattern.find('*') == std::string::npos)
+    if (pattern.find_first_of("*?[") == std::string::npos)
         return name.size() > pattern.size() && name.compare(0, pattern.size(), pattern) == 0 &&
                name[pattern.size()] == '.';
-    // Glob with '*' only: iterative match with backtracking to the last star.
-    std::size_t n = 0, p = 0, star = std::string::npos, mark = 0;
-    while (n < name.size()) {
-        if (p < pattern.size() && pattern[p] == name[n]) { ++n; ++p; }
-        else if (p < pattern.size() && pattern[p] == '*') { star = p++; mark = n; }
-        else if (star != std::string::npos) { p = star + 1; n = ++mark; }
-        else return false;
-    }
-    while (p < pattern.size() && pattern[p] == '*') ++p;
-    return p == pattern.size();
+    // fnmatch(3) without FNM_PATHNAME or FNM_PERIOD: '*' spans dots too.
+    return ::fnmatch(pattern.c_str(), name.c_str(), 0) == 0;
 }
 
 }  // namespace gfx

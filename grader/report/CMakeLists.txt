@@ -7,5 +7,5 @@ add_library(gfx_grader_report STATIC
     report_html.cpp report_json.cpp report_junit.cpp report_terminal.cpp report_text.cpp)
 target_include_directories(gfx_grader_report PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(gfx_grader_report PUBLIC gfx::framework gfx_metrics nlohmann_json::nlohmann_json
-                                        PRIVATE fmt::fmt)
+                                        PRIVATE fmt::fmt PkgConfig::CRYPTO)  # base64 (EVP_EncodeBlock)
 gfx_target_warnings(gfx_grader_report)

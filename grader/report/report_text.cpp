@@ -1,4 +1,7 @@
 // Text repairs and escapes shared by every report.
+#include <openssl/evp.h>
+
+#include <algorithm>
 #include <cstdint>
 
 #include "report/report.h"
@@ -190,34 +193,19 @@ std::string detail::xml_text(std::string_view text) {
 std::string html_escape(std::string_view text) { return markup_escape(text, Markup::html); }
 
 std::string base64_encode(std::string_view bytes) {
-    static constexpr char alphabet[] =
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    out.reserve((bytes.size() + 2) / 3 * 4);
-    std::size_t i = 0;
-    const auto at = [&](std::size_t k) {
-        return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[k]));
-    };
-    for (; i + 3 <= bytes.size(); i += 3) {
-        const std::uint32_t v = (at(i) << 16) | (at(i + 1) << 8) | at(i + 2);
-        out += alphabet[(v >> 18) & 63];
-        out += alphabet[(v >> 12) & 63];
-        out += alphabet[(v >> 6) & 63];
-        out += alphabet[v & 63];
+    // OpenSSL's encoder (libcrypto, linked for SHA-256 already): four
+    // characters per three bytes, padded, no line breaks. It takes an int
+    // length, hence the chunks (a multiple of three bytes each).
+    constexpr std::size_t chunk = std::size_t(3) << 20;
+    std::string out(4 * ((bytes.size() + 2) / 3) + 1, '\0');  // + EVP's NUL
+    std::size_t written = 0;
+    for (std::size_t at = 0; at < bytes.size(); at += chunk) {
+        const std::size_t n = std::min(chunk, bytes.size() - at);
+        written += static_cast<std::size_t>(
+            EVP_EncodeBlock(reinterpret_cast<unsigned char*>(out.data() + written),
+                            reinterpret_cast<const unsigned char*>(bytes.data() + at), static_cast<int>(n)));
     }
-    const std::size_t rest = bytes.size() - i;
-    if (rest == 1) {
-        const std::uint32_t v = at(i) << 16;
-        out += alphabet[(v >> 18) & 63];
-        out += alphabet[(v >> 12) & 63];
-        out += "==";
-    } else if (rest == 2) {
-        const std::uint32_t v = (at(i) << 16) | (at(i + 1) << 8);
-        out += alphabet[(v >> 18) & 63];
-        out += alphabet[(v >> 12) & 63];
-        out += alphabet[(v >> 6) & 63];
-        out += '=';
-    }
+    out.resize(written);
     return out;
 }
 

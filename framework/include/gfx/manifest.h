@@ -82,7 +82,7 @@ LabManifest load_manifest(const std::filesystem::path& path);
 
 // Whether a case name matches a --case pattern: an exact name, a prefix that
 // ends at a dot ("zbuffer.depth_test" matches "zbuffer.depth_test.cube"), or
-// a glob with '*'.
+// a glob (fnmatch(3): '*', '?', '[...]'; '*' spans dots).
 bool case_matches(const std::string& name, const std::string& pattern);
 
 }  // namespace gfx
