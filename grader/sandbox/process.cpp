@@ -1,76 +1,78 @@
 #include "sandbox/process.h"
 
-#include <cerrno>
-#include <chrono>
-#include <csignal>
-#include <cstring>
-#include <fcntl.h>
-#include <poll.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-namespace gfx::grade {
+#include <cstdlib>
+#include <map>
+#include <string_view>
 
-ProcessResult run_process(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
-                          double timeout_seconds, std::size_t max_output) {
+#include "sandbox/sandbox.h"
+
+extern char** environ;
+
+namespace gfx::grade {
+namespace fs = std::filesystem;
+
+namespace {
+
+// execvp's search: a name with a slash as it is (made absolute), else the
+// first executable of that name in $PATH; "" when there is none.
+std::string find_in_path(const std::string& name) {
+    if (name.find('/') != std::string::npos) return fs::absolute(name).string();
+    const char* path = std::getenv("PATH");
+    std::string_view dirs = path && *path ? path : "/usr/local/bin:/usr/bin:/bin";
+    for (std::size_t start = 0; start <= dirs.size();) {
+        std::size_t end = std::min(dirs.find(':', start), dirs.size());
+        fs::path candidate = fs::path(dirs.substr(start, end - start).empty() ? "." : std::string(dirs.substr(start, end - start))) / name;
+        if (::access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate))
+            return fs::absolute(candidate).string();
+        start = end + 1;
+    }
+    return "";
+}
+
+std::map<std::string, std::string> own_environment() {
+    std::map<std::string, std::string> env;
+    for (char** e = environ; e && *e; ++e) {
+        std::string_view entry = *e;
+        std::size_t eq = entry.find('=');
+        if (eq != std::string_view::npos) env.emplace(entry.substr(0, eq), entry.substr(eq + 1));
+    }
+    return env;
+}
+
+}  // namespace
+
+ProcessResult run_process(const std::vector<std::string>& argv, const fs::path& cwd, double timeout_seconds,
+                          std::size_t max_output) {
     ProcessResult result;
     if (argv.empty()) return result;
-    int pipefd[2];
-    if (pipe2(pipefd, O_CLOEXEC) != 0) {
-        result.output = std::string("pipe: ") + std::strerror(errno);
+    // The sandbox's runner with nothing of the sandbox: the grader's own
+    // environment, uid and limits, in its own session so that a timeout
+    // kills everything it started.
+    SandboxSpec spec;
+    spec.mode = SandboxMode::none;
+    spec.argv = argv;
+    spec.argv[0] = find_in_path(argv[0]);
+    if (spec.argv[0].empty()) {
+        result.exit_code = 127;
+        result.output = "cannot run " + argv[0] + ": not found in PATH\n";
         return result;
     }
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    pid_t pid = fork();
-    if (pid < 0) {
-        result.output = std::string("fork: ") + std::strerror(errno);
-        close(pipefd[0]);
-        close(pipefd[1]);
+    spec.output_dir = cwd.empty() ? fs::current_path() : cwd;
+    spec.env = own_environment();
+    spec.limits.wall_seconds = timeout_seconds;
+    spec.limits.max_captured_bytes = max_output;
+    spec.stderr_to_stdout = true;
+    spec.keep_output_tail = true;
+    SandboxResult r = run_sandboxed(spec);
+    if (!r.started) {
+        result.output = r.error;
         return result;
     }
-    if (pid == 0) {
-        setpgid(0, 0);  // its own group, so a timeout kills everything it started
-        dup2(pipefd[1], STDOUT_FILENO);
-        dup2(pipefd[1], STDERR_FILENO);
-        int devnull = open("/dev/null", O_RDONLY);
-        if (devnull >= 0) dup2(devnull, STDIN_FILENO);
-        if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(127);
-        execvp(args[0], args.data());
-        const char* msg = "cannot run command\n";
-        (void)!write(STDERR_FILENO, msg, std::strlen(msg));
-        _exit(127);
-    }
-    setpgid(pid, pid);
-    close(pipefd[1]);
-    auto deadline = std::chrono::steady_clock::now() +
-                    std::chrono::milliseconds(static_cast<long long>(timeout_seconds * 1000));
-    char buf[8192];
-    for (;;) {
-        auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
-        if (left <= 0) {
-            result.timed_out = true;
-            kill(-pid, SIGKILL);
-            break;
-        }
-        pollfd p{pipefd[0], POLLIN, 0};
-        int r = poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
-        if (r < 0 && errno == EINTR) continue;
-        if (r <= 0) continue;
-        ssize_t n = read(pipefd[0], buf, sizeof buf);
-        if (n <= 0) break;
-        result.output.append(buf, static_cast<std::size_t>(n));
-        if (result.output.size() > 2 * max_output)
-            result.output.erase(0, result.output.size() - max_output);
-    }
-    close(pipefd[0]);
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    kill(-pid, SIGKILL);  // anything it left behind in its group
-    if (result.output.size() > max_output) result.output.erase(0, result.output.size() - max_output);
-    if (!result.timed_out && WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+    result.timed_out = r.timed_out;
+    result.output = std::move(r.stdout_text);
+    if (r.exited && !r.timed_out) result.exit_code = r.exit_code;
     return result;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
-// Runs a trusted helper command (cmake, tar) and waits for it: the grader's own
-// tools, not student code, which goes through sandbox.h.
+// Runs a trusted helper command (cmake, git) and waits for it: the grader's own
+// tools, not student code. The same runner as the sandbox's (sandbox.h), in
+// SandboxMode::none: the grader's environment and uid, $PATH searched for
+// argv[0], no limits but the timeout, which kills the whole session.
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -524,33 +524,21 @@ bool place_fd(int fd, int target, bool keep_on_exec) {
     return !keep_on_exec || ::fcntl(target, F_SETFD, FD_CLOEXEC) == 0;
 }
 
-// Runs in the forked child of a possibly multithreaded parent: only
-// async-signal-safe calls, no allocation.
-[[noreturn]] void child_main(const ChildPlan& plan, int out_w, int err_w, int status_w,
-                             int error_w) {
-    auto fail = [&](int stage) {
-        int message[2] = {stage, errno};
-        ssize_t ignored = ::write(error_w, message, sizeof message);
-        (void)ignored;
-        ::_exit(127);
-    };
-    ::setsid();
-    for (const auto& file : plan.cgroup_procs) {
-        int fd = ::open(file.c_str(), O_WRONLY | O_CLOEXEC);
-        if (fd < 0 || ::write(fd, "0", 1) != 1) fail(stage_cgroup);
-        ::close(fd);
-    }
-    // Dispositions set to ignore and the blocked mask survive exec; the
-    // student's program starts from the defaults.
-    struct sigaction dfl {};
-    dfl.sa_handler = SIG_DFL;
-    for (int sig = 1; sig < NSIG; ++sig) ::sigaction(sig, &dfl, nullptr);
-    sigset_t none;
-    ::sigemptyset(&none);
-    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+// Reports the failed stage and errno to the parent, and ends the child.
+[[noreturn]] void child_fail(int error_w, int stage) {
+    int message[2] = {stage, errno};
+    ssize_t ignored = ::write(error_w, message, sizeof message);
+    (void)ignored;
+    ::_exit(127);
+}
 
+// stdin from /dev/null, stdout and stderr onto the capture pipes, the error
+// pipe on 3 (closed by exec), bwrap's status pipe on 4; nothing else of the
+// grader's (sockets, other runs' pipes) may leak in. Returns the stage that
+// failed, or 0.
+int child_place_fds(int out_w, int err_w, int status_w, int& error_w) {
     int devnull = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-    if (devnull < 0) fail(stage_stdin);
+    if (devnull < 0) return stage_stdin;
     // Lift everything above the targets first so that no dup2 overwrites a
     // descriptor still to be moved (the parent may have had 0-2 closed).
     int high_null = ::fcntl(devnull, F_DUPFD_CLOEXEC, 16);
@@ -558,55 +546,34 @@ bool place_fd(int fd, int target, bool keep_on_exec) {
     int high_err = ::fcntl(err_w, F_DUPFD_CLOEXEC, 16);
     int high_error = ::fcntl(error_w, F_DUPFD_CLOEXEC, 16);
     int high_status = status_w >= 0 ? ::fcntl(status_w, F_DUPFD_CLOEXEC, 16) : -1;
-    if (high_null < 0 || high_out < 0 || high_err < 0 || high_error < 0 ||
-        (status_w >= 0 && high_status < 0))
-        fail(stage_fds);
+    if (high_null < 0 || high_out < 0 || high_err < 0 || high_error < 0 || (status_w >= 0 && high_status < 0))
+        return stage_fds;
     error_w = high_error;
-    if (!place_fd(high_null, 0, false) || !place_fd(high_out, 1, false) ||
-        !place_fd(high_err, 2, false) || !place_fd(high_error, 3, true) ||
-        (high_status >= 0 && !place_fd(high_status, 4, false)))
-        fail(stage_fds);
+    if (!place_fd(high_null, 0, false) || !place_fd(high_out, 1, false) || !place_fd(high_err, 2, false) ||
+        !place_fd(high_error, 3, true) || (high_status >= 0 && !place_fd(high_status, 4, false)))
+        return stage_fds;
     error_w = 3;
-    // Nothing else of the grader's (sockets, other runs' pipes) may leak in.
     int first_closed = high_status >= 0 ? 5 : 4;
     if (::syscall(SYS_close_range, first_closed, ~0U, 0) != 0) {
         for (int fd = first_closed; fd < 65536; ++fd) ::close(fd);
     }
-    for (const auto& [resource, value] : plan.rlimits) {
-        if (::setrlimit(resource, &value) != 0) fail(stage_rlimit);
-    }
-    if (plan.drop_uid) {
-        if (::setgroups(0, nullptr) != 0 || ::setresgid(plan.gid, plan.gid, plan.gid) != 0 ||
-            ::setresuid(plan.uid, plan.uid, plan.uid) != 0)
-            fail(stage_uid);
-    }
-    // After the uid change, which clears it; the check closes the race with a
-    // parent that died before the prctl.
-    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != plan.parent) fail(stage_parent);
-    for (std::size_t i = 0; i < plan.access_paths.size(); ++i) {
-        if (::access(plan.access_paths[i].first.c_str(), plan.access_paths[i].second) != 0)
-            fail(stage_access + static_cast<int>(i));
-    }
-    if (!plan.chdir_path.empty() && ::chdir(plan.chdir_path.c_str()) != 0) fail(stage_chdir);
-    if (!plan.reaper) {
-        ::execve(plan.exec_path.c_str(), plan.argv.data(), plan.envp.data());
-        fail(stage_exec);
-        ::_exit(127);
-    }
-    // bwrap's monitor exits as soon as its pid 1 reports the command's status,
-    // without reaping that pid 1, so the command's CPU time and peak RSS would
-    // never reach our wait4. This process stays behind as a subreaper: the
-    // orphaned pid 1 comes to it, it reaps everything, and it ends the way the
-    // monitor did, its rusage now holding the whole tree's.
-    if (::prctl(PR_SET_CHILD_SUBREAPER, 1) != 0) fail(stage_reaper);
+    return 0;
+}
+
+// bwrap's monitor exits as soon as its pid 1 reports the command's status,
+// without reaping that pid 1, so the command's CPU time and peak RSS would
+// never reach our wait4. This process stays behind as a subreaper: the
+// orphaned pid 1 comes to it, it reaps everything, and it ends the way the
+// monitor did, its rusage now holding the whole tree's.
+[[noreturn]] void child_exec_under_reaper(const ChildPlan& plan, int error_w) {
+    if (::prctl(PR_SET_CHILD_SUBREAPER, 1) != 0) child_fail(error_w, stage_reaper);
     const pid_t self = ::getpid();
     pid_t monitor = ::_Fork();  // no atfork handlers: we may be a fork of a threaded process
-    if (monitor < 0) fail(stage_reaper);
+    if (monitor < 0) child_fail(error_w, stage_reaper);
     if (monitor == 0) {
-        if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != self) fail(stage_parent);
+        if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != self) child_fail(error_w, stage_parent);
         ::execve(plan.exec_path.c_str(), plan.argv.data(), plan.envp.data());
-        fail(stage_exec);
-        ::_exit(127);
+        child_fail(error_w, stage_exec);
     }
     // The pipes are the sandbox's now: the parent sees their end when it ends.
     for (int fd : {1, 2, 3, 4}) ::close(fd);
@@ -626,10 +593,49 @@ bool place_fd(int fd, int target, bool keep_on_exec) {
     }
     if (!seen) ::_exit(127);
     if (WIFSIGNALED(monitor_status)) {
-        ::kill(self, WTERMSIG(monitor_status));  // dispositions are the defaults (see above)
+        ::kill(self, WTERMSIG(monitor_status));  // dispositions are the defaults (see child_main)
         ::_exit(128 + WTERMSIG(monitor_status));
     }
     ::_exit(WEXITSTATUS(monitor_status));
+}
+
+// Runs in the forked child of a possibly multithreaded parent: only
+// async-signal-safe calls, no allocation.
+[[noreturn]] void child_main(const ChildPlan& plan, int out_w, int err_w, int status_w, int error_w) {
+    ::setsid();
+    for (const auto& file : plan.cgroup_procs) {
+        int fd = ::open(file.c_str(), O_WRONLY | O_CLOEXEC);
+        if (fd < 0 || ::write(fd, "0", 1) != 1) child_fail(error_w, stage_cgroup);
+        ::close(fd);
+    }
+    // Dispositions set to ignore and the blocked mask survive exec; the
+    // student's program starts from the defaults.
+    struct sigaction dfl {};
+    dfl.sa_handler = SIG_DFL;
+    for (int sig = 1; sig < NSIG; ++sig) ::sigaction(sig, &dfl, nullptr);
+    sigset_t none;
+    ::sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    if (int stage = child_place_fds(out_w, err_w, status_w, error_w)) child_fail(error_w, stage);
+    for (const auto& [resource, value] : plan.rlimits) {
+        if (::setrlimit(resource, &value) != 0) child_fail(error_w, stage_rlimit);
+    }
+    if (plan.drop_uid) {
+        if (::setgroups(0, nullptr) != 0 || ::setresgid(plan.gid, plan.gid, plan.gid) != 0 ||
+            ::setresuid(plan.uid, plan.uid, plan.uid) != 0)
+            child_fail(error_w, stage_uid);
+    }
+    // After the uid change, which clears it; the check closes the race with a
+    // parent that died before the prctl.
+    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != plan.parent) child_fail(error_w, stage_parent);
+    for (std::size_t i = 0; i < plan.access_paths.size(); ++i) {
+        if (::access(plan.access_paths[i].first.c_str(), plan.access_paths[i].second) != 0)
+            child_fail(error_w, stage_access + static_cast<int>(i));
+    }
+    if (!plan.chdir_path.empty() && ::chdir(plan.chdir_path.c_str()) != 0) child_fail(error_w, stage_chdir);
+    if (plan.reaper) child_exec_under_reaper(plan, error_w);
+    ::execve(plan.exec_path.c_str(), plan.argv.data(), plan.envp.data());
+    child_fail(error_w, stage_exec);
 }
 
 std::string stage_message(const ChildPlan& plan, int stage, int error) {
@@ -749,6 +755,7 @@ struct Capture {
     int fd = -1;
     std::string* text = nullptr;
     std::size_t cap = 0;
+    bool keep_tail = false;  // keep the last `cap` bytes rather than the first
     bool truncated = false;
 
     // Reads what is there; false at end of file. Past the cap the bytes are
@@ -758,16 +765,38 @@ struct Capture {
         for (;;) {
             ssize_t n = ::read(fd, buffer, sizeof buffer);
             if (n > 0) {
-                std::size_t room = cap > text->size() ? cap - text->size() : 0;
-                std::size_t take = std::min(room, static_cast<std::size_t>(n));
-                text->append(buffer, take);
-                if (take < static_cast<std::size_t>(n)) truncated = true;
+                keep(buffer, static_cast<std::size_t>(n));
                 continue;
             }
-            if (n == 0) return false;
+            if (n == 0) {
+                trim();
+                return false;
+            }
             if (errno == EINTR) continue;
             return errno == EAGAIN || errno == EWOULDBLOCK;
         }
+    }
+
+    // The capture at its cap (keep_tail lets it grow to twice that between cuts).
+    void trim() {
+        if (!keep_tail || text->size() <= cap) return;
+        text->erase(0, text->size() - cap);
+        truncated = true;
+    }
+
+  private:
+    void keep(const char* bytes, std::size_t n) {
+        if (keep_tail) {
+            text->append(bytes, n);
+            // Cut only when twice the cap, so that a long output is not
+            // moved for every read.
+            if (text->size() > 2 * cap) trim();
+            return;
+        }
+        std::size_t room = cap > text->size() ? cap - text->size() : 0;
+        std::size_t take = std::min(room, n);
+        text->append(bytes, take);
+        if (take < n) truncated = true;
     }
 };
 
@@ -793,68 +822,52 @@ SandboxResult fail_early(SandboxResult r, std::string message) {
     return r;
 }
 
-SandboxResult run_with(const SandboxSpec& spec, const Probe& probe) {
-    SandboxResult result;
-    result.mode = spec.mode.value_or(probe.mode);
-    const bool bwrap = result.mode == SandboxMode::bubblewrap;
-    if (bwrap && probe.bwrap.empty())
-        return fail_early(result, "bubblewrap asked for, but " + probe.why_not);
-    if (spec.argv.empty() || spec.argv[0].empty() || spec.argv[0][0] != '/')
-        return fail_early(result, "argv[0] must be an absolute path");
-    if (spec.output_dir.empty()) return fail_early(result, "no output folder given");
+// The folders of one run, absolute and canonical.
+struct RunPaths {
+    fs::path output_dir;              // created when missing
+    std::vector<fs::path> read_only;  // parents before children
+};
 
+// Checks the spec and resolves its folders; returns what is wrong, or "".
+std::string resolve_paths(const SandboxSpec& spec, RunPaths& paths) {
+    if (spec.argv.empty() || spec.argv[0].empty() || spec.argv[0][0] != '/')
+        return "argv[0] must be an absolute path";
+    if (spec.output_dir.empty()) return "no output folder given";
     std::error_code ec;
-    fs::path output_dir = fs::absolute(spec.output_dir, ec);
-    fs::create_directories(output_dir, ec);
-    output_dir = fs::canonical(output_dir, ec);
-    if (ec)
-        return fail_early(
-            result, fmt::format("cannot make {}: {}", spec.output_dir.string(), ec.message()));
-    std::vector<fs::path> read_only;
+    paths.output_dir = fs::absolute(spec.output_dir, ec);
+    fs::create_directories(paths.output_dir, ec);
+    paths.output_dir = fs::canonical(paths.output_dir, ec);
+    if (ec) return fmt::format("cannot make {}: {}", spec.output_dir.string(), ec.message());
     for (const auto& dir : spec.read_only) {
         fs::path path = fs::canonical(fs::absolute(dir, ec), ec);
-        if (ec)
-            return fail_early(result,
-                              fmt::format("read-only path {}: {}", dir.string(), ec.message()));
-        read_only.push_back(path);
+        if (ec) return fmt::format("read-only path {}: {}", dir.string(), ec.message());
+        paths.read_only.push_back(path);
     }
     // Parents before children, or a parent's bind would cover its child's.
-    std::stable_sort(read_only.begin(), read_only.end(),
+    std::stable_sort(paths.read_only.begin(), paths.read_only.end(),
                      [](const fs::path& x, const fs::path& y) { return depth(x) < depth(y); });
+    return "";
+}
 
-    const unsigned run_number = g_run_counter.fetch_add(1);
-    ChildPlan plan;
-    plan.parent = ::getpid();
-    // A root bwrap (no unprivileged user namespaces) needs its privileges.
-    plan.drop_uid = probe.root && !(bwrap && probe.bwrap_as_root);
-    // One uid per run (of this grader process), so that RLIMIT_NPROC, which
-    // counts per uid, is not shared between runs graded in parallel.
-    plan.uid = plan.gid = static_cast<uid_t>(
-        200000000u + (static_cast<unsigned>(::getpid()) % 100000u) * 1000u + run_number % 1000u);
-    if (plan.drop_uid && ::chown(output_dir.c_str(), plan.uid, plan.gid) != 0)
-        return fail_early(result, fmt::format("cannot hand {} to the sandbox uid: {}",
-                                              output_dir.string(), std::strerror(errno)));
-    if (plan.drop_uid && spec.output_dir_tree) {
-        // lchown: a link the previous run planted must not hand over its target.
-        std::error_code walk_error;
-        for (auto it = std::filesystem::recursive_directory_iterator(output_dir, walk_error);
-             !walk_error && it != std::filesystem::recursive_directory_iterator();
-             it.increment(walk_error))
-            if (::lchown(it->path().c_str(), plan.uid, plan.gid) != 0)
-                return fail_early(result, fmt::format("cannot hand {} to the sandbox uid: {}",
-                                                      it->path().string(), std::strerror(errno)));
-    }
+// Hands the output folder (and with `tree` everything in it) to the run's
+// uid; returns what failed, or "".
+std::string hand_to_uid(const fs::path& output_dir, bool tree, uid_t uid, gid_t gid) {
+    if (::chown(output_dir.c_str(), uid, gid) != 0)
+        return fmt::format("cannot hand {} to the sandbox uid: {}", output_dir.string(), std::strerror(errno));
+    if (!tree) return "";
+    // lchown: a link the previous run planted must not hand over its target.
+    std::error_code walk_error;
+    for (auto it = fs::recursive_directory_iterator(output_dir, walk_error);
+         !walk_error && it != fs::recursive_directory_iterator(); it.increment(walk_error))
+        if (::lchown(it->path().c_str(), uid, gid) != 0)
+            return fmt::format("cannot hand {} to the sandbox uid: {}", it->path().string(), std::strerror(errno));
+    return "";
+}
 
-    std::vector<std::string> enforced = {bwrap ? "bubblewrap" : "rlimits only"};
-    RunCgroup cgroup;
-    if (cgroup.create(probe.cgroups, spec.limits,
-                      unique_name("gfx-sandbox-"), bwrap ? 3 : 0)) {
-        plan.cgroup_procs = cgroup.procs_files();
-        enforced.push_back(probe.cgroups.describe());
-    } else {
-        enforced.push_back(probe.cgroups.version ? "no cgroup (cannot create this run's)"
-                                                 : probe.cgroups.describe());
-    }
+// The rlimits of the run into plan.rlimits; returns the CPU limit's soft
+// value (seconds), which the verdict needs.
+rlim_t plan_rlimits(ChildPlan& plan, const SandboxLimits& limits, bool allow_gpu, bool bwrap,
+                    bool cgroup_counts_processes) {
     // Never above the hard limits we have ourselves: without CAP_SYS_RESOURCE
     // (a container) raising one fails, and the run would not start.
     auto push_limit = [&plan](int resource, rlim_t soft, rlim_t hard) {
@@ -867,217 +880,261 @@ SandboxResult run_with(const SandboxSpec& spec, const Probe& probe) {
     };
     auto limit = [](std::size_t value) { return static_cast<rlim_t>(value); };
     // Soft limit: SIGXCPU; a program that catches it is killed a second later.
-    rlim_t cpu = static_cast<rlim_t>(sane_seconds(std::ceil(spec.limits.cpu_seconds), 1));
+    rlim_t cpu = static_cast<rlim_t>(sane_seconds(std::ceil(limits.cpu_seconds), 1));
     push_limit(RLIMIT_CPU, cpu, cpu + 1);
-    if (spec.limits.memory_bytes && !spec.allow_gpu)
-        push_limit(RLIMIT_AS, limit(spec.limits.memory_bytes), limit(spec.limits.memory_bytes));
-    push_limit(RLIMIT_FSIZE, limit(spec.limits.max_output_file_bytes),
-               limit(spec.limits.max_output_file_bytes));
+    // No address-space limit for a GPU run (sandbox.h, allow_gpu).
+    if (limits.memory_bytes && !allow_gpu)
+        push_limit(RLIMIT_AS, limit(limits.memory_bytes), limit(limits.memory_bytes));
+    push_limit(RLIMIT_FSIZE, limit(limits.max_output_file_bytes), limit(limits.max_output_file_bytes));
     push_limit(RLIMIT_CORE, 0, 0);
-    if (plan.drop_uid && spec.limits.max_processes > 0) {
+    if (plan.drop_uid && limits.max_processes > 0) {
         // The reaper, bwrap's monitor and its pid 1 count against the uid too.
         // Where a pids cgroup counts exactly, this is the backstop a little
         // above it, so that the cgroup's event says the limit was hit.
-        int overhead = (bwrap ? 3 : 0) + (cgroup.limits_processes() ? 2 : 0);
-        rlim_t processes =
-            limit(static_cast<std::size_t>(std::min(spec.limits.max_processes, 1 << 22)) +
-                  static_cast<std::size_t>(overhead));
+        int overhead = (bwrap ? 3 : 0) + (cgroup_counts_processes ? 2 : 0);
+        rlim_t processes = limit(static_cast<std::size_t>(std::min(limits.max_processes, 1 << 22)) +
+                                 static_cast<std::size_t>(overhead));
         push_limit(RLIMIT_NPROC, processes, processes);
     }
-    enforced.push_back(plan.drop_uid ? fmt::format("uid {} (RLIMIT_NPROC applies)", plan.uid)
-                                     : "own uid (RLIMIT_NPROC not set)");
-    result.enforced = fmt::format("{}", fmt::join(enforced, ", "));
+    return cpu;
+}
 
+// What the child executes: bwrap with its arguments, or the command itself;
+// its environment, and the folders it must be able to reach.
+void plan_command(ChildPlan& plan, const SandboxSpec& spec, const Probe& probe, bool bwrap,
+                  const RunPaths& paths) {
     for (const auto& [key, value] : spec.env) plan.env_text.push_back(key + "=" + value);
     // bwrap sets PWD after --chdir (no option stops it); the fallback does the
     // same, so that both modes give the same environment.
-    if (!bwrap && !spec.env.count("PWD")) plan.env_text.push_back("PWD=" + output_dir.string());
+    if (!bwrap && !spec.env.count("PWD")) plan.env_text.push_back("PWD=" + paths.output_dir.string());
     if (bwrap) {
-        plan.argv_text = bwrap_arguments(probe, spec, read_only, output_dir);
+        plan.argv_text = bwrap_arguments(probe, spec, paths.read_only, paths.output_dir);
         plan.exec_path = probe.bwrap;
         plan.reaper = true;
     } else {
         plan.argv_text = spec.argv;
         plan.exec_path = spec.argv[0];
-        plan.chdir_path = output_dir.string();
+        plan.chdir_path = paths.output_dir.string();
     }
     if (plan.drop_uid) {
-        for (const auto& dir : read_only) plan.access_paths.push_back({dir.string(), R_OK | X_OK});
-        plan.access_paths.push_back({output_dir.string(), W_OK | X_OK});
+        for (const auto& dir : paths.read_only) plan.access_paths.push_back({dir.string(), R_OK | X_OK});
+        plan.access_paths.push_back({paths.output_dir.string(), W_OK | X_OK});
     }
     plan.finish();
+}
 
+// The parent's ends of the child's pipes; the write ends are the child's.
+struct Pipes {
     int out[2] = {-1, -1}, err[2] = {-1, -1}, status[2] = {-1, -1}, error[2] = {-1, -1};
-    auto close_all = [&] {
+    ~Pipes() { close_all(); }
+    void close_all() {
         for (int* p : {out, err, status, error}) {
             close_fd(p[0]);
             close_fd(p[1]);
         }
-    };
-    if (::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0 ||
-        ::pipe2(error, O_CLOEXEC) != 0 || (bwrap && ::pipe2(status, O_CLOEXEC) != 0)) {
-        std::string why = std::strerror(errno);
-        close_all();
-        return fail_early(result, "cannot make pipes: " + why);
     }
+};
 
-    const auto start = Clock::now();
-    pid_t pid = ::fork();
-    if (pid < 0) {
-        std::string why = std::strerror(errno);
-        close_all();
-        return fail_early(result, "cannot fork: " + why);
-    }
-    if (pid == 0) child_main(plan, out[1], err[1], status[1], error[1]);
-    close_fd(out[1]);
-    close_fd(err[1]);
-    close_fd(status[1]);
-    close_fd(error[1]);
-
-    // Blocks until exec (the pipe closes) or a failure report from the child.
+// Forks the child and waits until it has exec'd (the error pipe closes) or
+// reported the stage that failed. Returns the message of a failure, or "".
+std::string start_child(const ChildPlan& plan, bool bwrap, bool stderr_to_stdout, Pipes& pipes, pid_t& pid) {
+    if (::pipe2(pipes.out, O_CLOEXEC) != 0 || ::pipe2(pipes.err, O_CLOEXEC) != 0 ||
+        ::pipe2(pipes.error, O_CLOEXEC) != 0 || (bwrap && ::pipe2(pipes.status, O_CLOEXEC) != 0))
+        return std::string("cannot make pipes: ") + std::strerror(errno);
+    pid = ::fork();
+    if (pid < 0) return std::string("cannot fork: ") + std::strerror(errno);
+    if (pid == 0)
+        child_main(plan, pipes.out[1], stderr_to_stdout ? pipes.out[1] : pipes.err[1], pipes.status[1],
+                   pipes.error[1]);
+    for (int* p : {pipes.out, pipes.err, pipes.status, pipes.error}) close_fd(p[1]);
     int message[2] = {0, 0};
     ssize_t got;
     do {
-        got = ::read(error[0], message, sizeof message);
+        got = ::read(pipes.error[0], message, sizeof message);
     } while (got < 0 && errno == EINTR);
-    close_fd(error[0]);
-    if (got == static_cast<ssize_t>(sizeof message)) {
-        int wstatus = 0;
-        ::waitpid(pid, &wstatus, 0);
-        close_all();
-        return fail_early(result, stage_message(plan, message[0], message[1]));
+    close_fd(pipes.error[0]);
+    if (got != static_cast<ssize_t>(sizeof message)) return "";
+    int wstatus = 0;
+    ::waitpid(pid, &wstatus, 0);
+    return stage_message(plan, message[0], message[1]);
+}
+
+// Watches a started child to its end: drains its output, reads bwrap's
+// status (the sandbox's pid 1), enforces the wall limit by killing in steps,
+// and reaps it.
+class Watch {
+  public:
+    Watch(const SandboxSpec& spec, SandboxResult& result, RunCgroup& cgroup, Pipes& pipes, pid_t pid, bool bwrap,
+          Clock::time_point start)
+        : result_(result), cgroup_(cgroup), pid_(pid), bwrap_(bwrap), start_(start),
+          captures_{{pipes.out[0], &result.stdout_text, spec.limits.max_captured_bytes, spec.keep_output_tail},
+                    {pipes.err[0], &result.stderr_text, spec.limits.max_captured_bytes, spec.keep_output_tail}},
+          status_fd_(pipes.status[0]) {
+        pipes.out[0] = pipes.err[0] = pipes.status[0] = -1;  // ours now
+        for (auto& c : captures_) ::fcntl(c.fd, F_SETFL, O_NONBLOCK);
+        if (status_fd_ >= 0) ::fcntl(status_fd_, F_SETFL, O_NONBLOCK);
+        child_pidfd_ = open_pidfd(pid_);
+        const double wall = sane_seconds(spec.limits.wall_seconds, 0);
+        deadline_ = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wall));
     }
-    result.started = true;
+    Watch(const Watch&) = delete;
+    Watch& operator=(const Watch&) = delete;
+    ~Watch() {
+        for (auto& c : captures_) close_fd(c.fd);
+        close_fd(status_fd_);
+        close_fd(child_pidfd_);
+        close_fd(init_pidfd_);
+    }
 
-    Capture captures[2] = {{out[0], &result.stdout_text, spec.limits.max_captured_bytes},
-                           {err[0], &result.stderr_text, spec.limits.max_captured_bytes}};
-    for (auto& c : captures) ::fcntl(c.fd, F_SETFL, O_NONBLOCK);
-    if (status[0] >= 0) ::fcntl(status[0], F_SETFL, O_NONBLOCK);
-    std::string status_text;
-    int child_pidfd = open_pidfd(pid);
-    int init_pidfd = -1;  // bwrap's pid 1 of the sandbox: killing it ends the namespace
-    pid_t init_pid = 0;
+    // Until the child has exited and its pipes are closed (or 2 s after its
+    // exit: a grandchild may hold them); then reaps it into `usage`.
+    int run(rusage& usage) {
+        for (;;) {
+            const auto now = Clock::now();
+            advance_kills(now);
+            const bool pipes_open = captures_[0].fd >= 0 || captures_[1].fd >= 0;
+            if (exited_ && (!pipes_open || now >= drain_deadline_)) break;
+            if (!wait_for_events(now)) break;
+            for (auto& c : captures_)
+                if (c.fd >= 0 && !c.drain()) close_fd(c.fd);
+            read_status();
+            check_exit();
+        }
+        if (!exited_) {
+            ::kill(-pid_, SIGKILL);
+            ::kill(pid_, SIGKILL);
+            end_time_ = Clock::now();
+        }
+        int wstatus = 0;
+        while (::wait4(pid_, &wstatus, 0, &usage) < 0 && errno == EINTR) {
+        }
+        cgroup_.kill_all();
+        for (auto& c : captures_) {
+            c.trim();
+            result_.output_truncated = result_.output_truncated || c.truncated;
+        }
+        result_.wall_seconds = std::chrono::duration<double>(end_time_ - start_).count();
+        return wstatus;
+    }
 
-    const double wall = sane_seconds(spec.limits.wall_seconds, 0);
-    const auto deadline =
-        start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wall));
-    bool exited = false;
-    int kill_stage = 0;  // how far the killing has gone (below)
-    Clock::time_point end_time{}, killed_at{}, drain_deadline{};
-    const auto gentle = std::chrono::milliseconds(300), hard = std::chrono::milliseconds(1000);
+  private:
+    static constexpr auto gentle = std::chrono::milliseconds(300);
+    static constexpr auto hard = std::chrono::milliseconds(1000);
+
     // In steps, so that the CPU time of a killed command still reaches us:
     // 1. (bwrap) the children of the sandbox's pid 1, which then reaps the
     //    command and exits the ordinary way, its rusage intact (killing pid 1
     //    first loses the command's rusage in the namespace's teardown);
     // 2. (bwrap) pid 1 itself, which takes the whole namespace down;
     // 3. everything: the process group, the child, the cgroup's members.
-    auto kill_step = [&](int stage) {
-        kill_stage = stage;
+    void kill_step(int stage) {
+        kill_stage_ = stage;
         if (stage == 1) {
             // Its children cannot be reaped (and their pids reused) between the
             // read and the kill by anyone but pid 1, pinned by init_pidfd.
-            std::istringstream children(
-                read_text(fmt::format("/proc/{}/task/{}/children", init_pid, init_pid)));
+            std::istringstream children(read_text(fmt::format("/proc/{}/task/{}/children", init_pid_, init_pid_)));
             pid_t child = 0;
             while (children >> child) ::kill(child, SIGKILL);
         } else if (stage == 2) {
-            pidfd_kill(init_pidfd, SIGKILL);
+            pidfd_kill(init_pidfd_, SIGKILL);
         } else {
             // pid is unreaped until after this, so its process group id cannot
             // have been reused.
-            pidfd_kill(init_pidfd, SIGKILL);
-            ::kill(-pid, SIGKILL);
-            ::kill(pid, SIGKILL);
-            cgroup.kill_all();
+            pidfd_kill(init_pidfd_, SIGKILL);
+            ::kill(-pid_, SIGKILL);
+            ::kill(pid_, SIGKILL);
+            cgroup_.kill_all();
         }
-    };
+    }
 
-    for (;;) {
-        auto now = Clock::now();
-        if (!exited && kill_stage == 0 && now >= deadline) {
-            result.timed_out = true;
-            killed_at = now;
-            kill_step(bwrap && init_pidfd >= 0 ? 1 : 3);
-        } else if (!exited && kill_stage == 1 && now >= killed_at + gentle) {
+    void advance_kills(Clock::time_point now) {
+        if (exited_) return;
+        if (kill_stage_ == 0 && now >= deadline_) {
+            result_.timed_out = true;
+            killed_at_ = now;
+            kill_step(bwrap_ && init_pidfd_ >= 0 ? 1 : 3);
+        } else if (kill_stage_ == 1 && now >= killed_at_ + gentle) {
             kill_step(2);
-        } else if (!exited && kill_stage == 2 && now >= killed_at + hard) {
+        } else if (kill_stage_ == 2 && now >= killed_at_ + hard) {
             kill_step(3);
         }
-        bool pipes_open = captures[0].fd >= 0 || captures[1].fd >= 0;
-        if (exited && (!pipes_open || now >= drain_deadline)) break;
+    }
 
+    // Polls the pipes and the child until something happens or the next
+    // deadline; false when poll itself fails.
+    bool wait_for_events(Clock::time_point now) {
         std::array<pollfd, 4> fds{};
         nfds_t count = 0;
-        for (auto& c : captures) {
+        for (auto& c : captures_)
             if (c.fd >= 0) fds[count++] = {c.fd, POLLIN, 0};
-        }
-        if (status[0] >= 0) fds[count++] = {status[0], POLLIN, 0};
-        if (!exited && child_pidfd >= 0) fds[count++] = {child_pidfd, POLLIN, 0};
-        auto until = exited            ? drain_deadline
-                     : kill_stage == 0 ? deadline
-                     : kill_stage == 1 ? killed_at + gentle
-                     : kill_stage == 2 ? killed_at + hard
-                                       : now + std::chrono::milliseconds(100);
-        auto wait_ms =
-            std::chrono::duration_cast<std::chrono::milliseconds>(until - now).count() + 1;
+        if (status_fd_ >= 0) fds[count++] = {status_fd_, POLLIN, 0};
+        if (!exited_ && child_pidfd_ >= 0) fds[count++] = {child_pidfd_, POLLIN, 0};
+        auto until = exited_            ? drain_deadline_
+                     : kill_stage_ == 0 ? deadline_
+                     : kill_stage_ == 1 ? killed_at_ + gentle
+                     : kill_stage_ == 2 ? killed_at_ + hard
+                                        : now + std::chrono::milliseconds(100);
+        auto wait_ms = std::chrono::duration_cast<std::chrono::milliseconds>(until - now).count() + 1;
         // Without a pidfd the child's exit is only seen by polling waitid.
-        long long cap_ms = child_pidfd >= 0 ? 1000 : 20;
+        long long cap_ms = child_pidfd_ >= 0 ? 1000 : 20;
         int timeout = static_cast<int>(std::clamp<long long>(wait_ms, 0, cap_ms));
         int ready = ::poll(fds.data(), count, timeout);
-        if (ready < 0 && errno != EINTR) break;
+        return !(ready < 0 && errno != EINTR);
+    }
 
-        for (auto& c : captures) {
-            if (c.fd >= 0 && !c.drain()) close_fd(c.fd);
-        }
-        if (status[0] >= 0) {
-            char buffer[4096];
-            ssize_t n;
-            while ((n = ::read(status[0], buffer, sizeof buffer)) > 0)
-                status_text.append(buffer, n);
-            if (n == 0) close_fd(status[0]);
-            auto at = status_text.find("\"child-pid\":");
-            if (init_pidfd < 0 && at != std::string::npos) {
-                long child = std::strtol(status_text.c_str() + at + 12, nullptr, 10);
-                if (child > 0) {
-                    init_pid = static_cast<pid_t>(child);
-                    init_pidfd = open_pidfd(init_pid);
-                }
-                if (kill_stage > 0) pidfd_kill(init_pidfd, SIGKILL);
+    // bwrap's --json-status-fd names the sandbox's pid 1 ("child-pid"), which
+    // a pidfd then pins for the kill steps.
+    void read_status() {
+        if (status_fd_ < 0) return;
+        char buffer[4096];
+        ssize_t n;
+        while ((n = ::read(status_fd_, buffer, sizeof buffer)) > 0) status_text_.append(buffer, n);
+        if (n == 0) close_fd(status_fd_);
+        auto at = status_text_.find("\"child-pid\":");
+        if (init_pidfd_ < 0 && at != std::string::npos) {
+            long child = std::strtol(status_text_.c_str() + at + 12, nullptr, 10);
+            if (child > 0) {
+                init_pid_ = static_cast<pid_t>(child);
+                init_pidfd_ = open_pidfd(init_pid_);
             }
-        }
-        if (!exited) {
-            siginfo_t info{};
-            // WNOWAIT: seen but not reaped, so its pid (and process group id)
-            // stays ours while the rest of the tree is killed.
-            if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
-                info.si_pid == pid) {
-                exited = true;
-                end_time = Clock::now();
-                drain_deadline = end_time + std::chrono::seconds(2);
-                ::kill(-pid, SIGKILL);
-                cgroup.kill_all();
-            }
+            if (kill_stage_ > 0) pidfd_kill(init_pidfd_, SIGKILL);
         }
     }
-    if (!exited) {
-        ::kill(-pid, SIGKILL);
-        ::kill(pid, SIGKILL);
-        end_time = Clock::now();
-    }
-    int wstatus = 0;
-    rusage usage{};
-    while (::wait4(pid, &wstatus, 0, &usage) < 0 && errno == EINTR) {
-    }
-    cgroup.kill_all();
-    for (auto& c : captures) {
-        result.output_truncated = result.output_truncated || c.truncated;
-        close_fd(c.fd);
-    }
-    close_fd(status[0]);
-    close_fd(child_pidfd);
-    close_fd(init_pidfd);
 
-    result.wall_seconds = std::chrono::duration<double>(end_time - start).count();
+    void check_exit() {
+        if (exited_) return;
+        siginfo_t info{};
+        // WNOWAIT: seen but not reaped, so its pid (and process group id)
+        // stays ours while the rest of the tree is killed.
+        if (::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+            info.si_pid == pid_) {
+            exited_ = true;
+            end_time_ = Clock::now();
+            drain_deadline_ = end_time_ + std::chrono::seconds(2);
+            ::kill(-pid_, SIGKILL);
+            cgroup_.kill_all();
+        }
+    }
+
+    SandboxResult& result_;
+    RunCgroup& cgroup_;
+    const pid_t pid_;
+    const bool bwrap_;
+    const Clock::time_point start_;
+    Capture captures_[2];
+    int status_fd_ = -1;
+    std::string status_text_;
+    int child_pidfd_ = -1;
+    int init_pidfd_ = -1;  // bwrap's pid 1 of the sandbox: killing it ends the namespace
+    pid_t init_pid_ = 0;
+    Clock::time_point deadline_{}, end_time_{}, killed_at_{}, drain_deadline_{};
+    bool exited_ = false;
+    int kill_stage_ = 0;  // how far the killing has gone (kill_step)
+};
+
+// The verdict's facts from the reaped status and rusage.
+void read_outcome(SandboxResult& result, int wstatus, const rusage& usage, const RunCgroup& cgroup, bool bwrap,
+                  rlim_t cpu_limit) {
     result.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
     result.peak_rss_bytes = static_cast<std::size_t>(std::max(0L, usage.ru_maxrss)) * 1024;
     if (WIFEXITED(wstatus)) {
@@ -1098,11 +1155,65 @@ SandboxResult run_with(const SandboxSpec& spec, const Probe& probe) {
     result.file_size_exceeded = result.signal == SIGXFSZ;
     result.memory_exceeded = cgroup.oom_killed();
     // SIGKILL at the hard CPU limit (soft + 1 s): rusage runs a little behind
-    // the scheduler's count that the limit uses, hence the margin.
-    if (result.signal == SIGXCPU || (result.signal == SIGKILL && !result.memory_exceeded &&
-                                     result.cpu_seconds >= static_cast<double>(cpu + 1) - 0.5))
+    // the scheduler's count that the limit uses, hence the margin. (No CPU
+    // limit in SandboxMode::none: cpu_limit 0.)
+    if (result.signal == SIGXCPU ||
+        (cpu_limit > 0 && result.signal == SIGKILL && !result.memory_exceeded &&
+         result.cpu_seconds >= static_cast<double>(cpu_limit + 1) - 0.5))
         result.timed_out = true;
     result.process_limit_hit = cgroup.pids_max_hit();
+}
+
+SandboxResult run_with(const SandboxSpec& spec, const Probe& probe) {
+    SandboxResult result;
+    result.mode = spec.mode.value_or(probe.mode);
+    const bool bwrap = result.mode == SandboxMode::bubblewrap;
+    const bool trusted = result.mode == SandboxMode::none;
+    if (bwrap && probe.bwrap.empty()) return fail_early(result, "bubblewrap asked for, but " + probe.why_not);
+    RunPaths paths;
+    if (std::string problem = resolve_paths(spec, paths); !problem.empty()) return fail_early(result, problem);
+
+    const unsigned run_number = g_run_counter.fetch_add(1);
+    ChildPlan plan;
+    plan.parent = ::getpid();
+    // A root bwrap (no unprivileged user namespaces) needs its privileges.
+    plan.drop_uid = !trusted && probe.root && !(bwrap && probe.bwrap_as_root);
+    // One uid per run (of this grader process), so that RLIMIT_NPROC, which
+    // counts per uid, is not shared between runs graded in parallel.
+    plan.uid = plan.gid = static_cast<uid_t>(
+        200000000u + (static_cast<unsigned>(::getpid()) % 100000u) * 1000u + run_number % 1000u);
+    if (plan.drop_uid)
+        if (std::string problem = hand_to_uid(paths.output_dir, spec.output_dir_tree, plan.uid, plan.gid);
+            !problem.empty())
+            return fail_early(result, problem);
+
+    std::vector<std::string> enforced = {bwrap ? "bubblewrap" : trusted ? "none (a trusted tool)" : "rlimits only"};
+    RunCgroup cgroup;
+    rlim_t cpu_limit = 0;
+    if (!trusted) {
+        if (cgroup.create(probe.cgroups, spec.limits, unique_name("gfx-sandbox-"), bwrap ? 3 : 0)) {
+            plan.cgroup_procs = cgroup.procs_files();
+            enforced.push_back(probe.cgroups.describe());
+        } else {
+            enforced.push_back(probe.cgroups.version ? "no cgroup (cannot create this run's)"
+                                                     : probe.cgroups.describe());
+        }
+        cpu_limit = plan_rlimits(plan, spec.limits, spec.allow_gpu, bwrap, cgroup.limits_processes());
+        enforced.push_back(plan.drop_uid ? fmt::format("uid {} (RLIMIT_NPROC applies)", plan.uid)
+                                         : "own uid (RLIMIT_NPROC not set)");
+    }
+    result.enforced = fmt::format("{}", fmt::join(enforced, ", "));
+    plan_command(plan, spec, probe, bwrap, paths);
+
+    Pipes pipes;
+    const auto start = Clock::now();
+    pid_t pid = -1;
+    if (std::string problem = start_child(plan, bwrap, spec.stderr_to_stdout, pipes, pid); !problem.empty())
+        return fail_early(result, problem);
+    result.started = true;
+    rusage usage{};
+    int wstatus = Watch(spec, result, cgroup, pipes, pid, bwrap, start).run(usage);
+    read_outcome(result, wstatus, usage, cgroup, bwrap, cpu_limit);
     return result;
 }
 

@@ -34,7 +34,10 @@ struct SandboxLimits {
     std::size_t tmp_bytes = std::size_t(64) << 20;  // size of the private /tmp (bubblewrap only)
 };
 
-enum class SandboxMode { bubblewrap, rlimits_only };
+// none: the grader's own tools (cmake, git; process.h) through the same
+// runner, with nothing of the sandbox: no bubblewrap, cgroup, rlimits or uid
+// change; only the wall limit, the capture and the kill of the whole session.
+enum class SandboxMode { bubblewrap, rlimits_only, none };
 
 struct SandboxSpec {
     std::vector<std::string> argv;     // argv[0] is an absolute path
@@ -52,6 +55,8 @@ struct SandboxSpec {
     // Hand the whole output_dir tree (not just the folder) to the run's uid:
     // for a build folder that earlier runs wrote and this one updates.
     bool output_dir_tree = false;
+    bool stderr_to_stdout = false;  // one stream, in the order written (stdout_text)
+    bool keep_output_tail = false;  // capture the last max_captured_bytes, not the first
 };
 
 struct SandboxResult {
