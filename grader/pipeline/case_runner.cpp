@@ -102,21 +102,20 @@ void copy_into(const fs::path& from, const fs::path& to) {
     fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
 }
 
-}  // namespace
+// The reference image of a case (live from the solution through the cache,
+// or the golden image), copied into the case's report folder; `problem` says
+// why there is none.
+struct Reference {
+    ImageRgbF image;
+    std::string problem;
+};
 
-void run_case(const GradeOptions& o, const CaseSpec& spec, const fs::path& student_binary,
-              const fs::path& reference_binary, const fs::path& report_dir, CaseResult& out) {
+Reference load_reference(const GradeOptions& o, const CaseSpec& spec, const fs::path& reference_binary,
+                         const fs::path& case_dir, const std::string& rel, CaseResult& out) {
     const std::string ext = "." + spec.format;
-    fs::path case_dir = report_dir / out.lab / spec.name;
-    std::error_code ec;
-    fs::remove_all(case_dir, ec);
-    fs::create_directories(case_dir);
-    const std::string rel = out.lab + "/" + spec.name + "/";
-
-    // The reference first: it is needed for the heat map and the times even
-    // when the student's run fails.
+    Reference ref;
     fs::path reference;
-    std::string reference_problem;
+    std::error_code ec;
     try {
         if (!reference_binary.empty()) {
             reference = cached_reference(o, reference_binary, spec, out.reference_seconds);
@@ -124,25 +123,29 @@ void run_case(const GradeOptions& o, const CaseSpec& spec, const fs::path& stude
             reference = o.references_root / out.lab / (spec.name + ext);
             out.reference_seconds = golden_seconds(o.references_root, out.lab, spec.name);
             if (!fs::exists(reference, ec))
-                reference_problem = "no reference image " + reference.string() + " (run gfx-grade bless)";
+                ref.problem = "no reference image " + reference.string() + " (run gfx-grade bless)";
         }
     } catch (const std::exception& e) {
-        reference_problem = e.what();
+        ref.problem = e.what();
     }
-    ImageRgbF ref_image;
-    if (reference_problem.empty()) {
-        try {
-            ref_image = load_float_image(reference);
-            copy_into(reference, case_dir / ("reference" + ext));
-            if (spec.format != "png") save_png(case_dir / "reference.png", preview_of(ref_image));
-            out.reference_image = rel + "reference.png";
-        } catch (const std::exception& e) {
-            reference_problem = e.what();
-        }
+    if (!ref.problem.empty()) return ref;
+    try {
+        ref.image = load_float_image(reference);
+        copy_into(reference, case_dir / ("reference" + ext));
+        if (spec.format != "png") save_png(case_dir / "reference.png", preview_of(ref.image));
+        out.reference_image = rel + "reference.png";
+    } catch (const std::exception& e) {
+        ref.problem = e.what();
     }
-    if (student_binary.empty()) return;  // build failed: verdict already set
+    return ref;
+}
 
-    // The student's run, in a fresh folder that is the only thing it may write.
+// The student's run, in a fresh folder that is the only thing it may write:
+// its image into `student` (and the report folder) when it wrote one, else
+// false with the verdict set.
+bool run_student(const GradeOptions& o, const CaseSpec& spec, const fs::path& student_binary,
+                 const fs::path& case_dir, const std::string& rel, CaseResult& out, ImageRgbF& student) {
+    const std::string ext = "." + spec.format;
     fs::path run_dir = o.work_root / "runs" / unique_name();
     fs::create_directories(run_dir);
     fs::path student_out = run_dir / ("student" + ext);
@@ -157,11 +160,13 @@ void run_case(const GradeOptions& o, const CaseSpec& spec, const fs::path& stude
     out.stderr_tail = last_lines(run.stderr_text, 4000);
     out.todos = parse_todos(run.stderr_text);
 
+    std::error_code ec;
     auto finish = [&](Verdict v, std::string message) {
         out.verdict = v;
         out.message = std::move(message);
         out.points = 0;
         fs::remove_all(run_dir, ec);
+        return false;
     };
     if (!run.started) return finish(Verdict::crashed, "could not start: " + run.error);
     if (run.timed_out)
@@ -179,8 +184,6 @@ void run_case(const GradeOptions& o, const CaseSpec& spec, const fs::path& stude
     }
     auto status = fs::symlink_status(student_out, ec);
     if (ec || !fs::is_regular_file(status)) return finish(Verdict::missing_output, "exited 0 but wrote no image");
-
-    ImageRgbF student;
     try {
         student = load_float_image(student_out);
     } catch (const std::exception& e) {
@@ -190,19 +193,38 @@ void run_case(const GradeOptions& o, const CaseSpec& spec, const fs::path& stude
     if (spec.format != "png") save_png(case_dir / "student.png", preview_of(student));
     out.student_image = rel + "student.png";
     fs::remove_all(run_dir, ec);
+    return true;
+}
 
-    if (!reference_problem.empty()) {
+}  // namespace
+
+void run_case(const GradeOptions& o, const CaseSpec& spec, const fs::path& student_binary,
+              const fs::path& reference_binary, const fs::path& report_dir, CaseResult& out) {
+    fs::path case_dir = report_dir / out.lab / spec.name;
+    std::error_code ec;
+    fs::remove_all(case_dir, ec);
+    fs::create_directories(case_dir);
+    const std::string rel = out.lab + "/" + spec.name + "/";
+
+    // The reference first: it is needed for the heat map and the times even
+    // when the student's run fails.
+    const Reference ref = load_reference(o, spec, reference_binary, case_dir, rel, out);
+    if (student_binary.empty()) return;  // build failed: verdict already set
+    ImageRgbF student;
+    if (!run_student(o, spec, student_binary, case_dir, rel, out, student)) return;
+
+    if (!ref.problem.empty()) {
         out.verdict = Verdict::wrong;
-        out.message = "no reference to compare with: " + reference_problem;
+        out.message = "no reference to compare with: " + ref.problem;
         return;
     }
-    if (student.width() != ref_image.width() || student.height() != ref_image.height()) {
+    if (student.width() != ref.image.width() || student.height() != ref.image.height()) {
         out.verdict = Verdict::wrong;
         out.message = fmt::format("image is {}x{}, the reference is {}x{}", student.width(), student.height(),
-                                  ref_image.width(), ref_image.height());
+                                  ref.image.width(), ref.image.height());
         return;
     }
-    score_case(spec, student, ref_image, case_dir, rel, out);
+    score_case(spec, student, ref.image, case_dir, rel, out);
 }
 
 }  // namespace gfx::grade

@@ -18,10 +18,11 @@
 #include <map>
 #include <mutex>
 #include <set>
-#include <thread>
+#include <thread>  // hardware_concurrency
 
 #include "report/files.h"
 #include "pipeline/hash.h"
+#include "pipeline/parallel_for.h"
 #include "sandbox/process.h"
 #include "sandbox/sandbox.h"
 
@@ -339,30 +340,28 @@ double render_reference(const GradeOptions& o, const fs::path& binary, const Cas
     return r.wall_seconds;
 }
 
-SubmissionResult grade_submission(const GradeOptions& o, const fs::path& submission, const std::string& name,
-                                  const fs::path& report_dir, const ProgressFn& progress) {
+namespace {
+
+SubmissionResult new_result(const GradeOptions& o, const fs::path& submission, const std::string& name) {
     SubmissionResult result;
     result.submission = name;
     result.source = fs::absolute(submission).lexically_normal().string();
     result.sandbox = o.force_rlimits_only
                          ? "resource limits only (--rlimits-only): no bubblewrap isolation of files or network"
                          : sandbox_description();
-    {
-        std::time_t now = std::time(nullptr);
-        char buf[32];
-        std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-        result.graded_at = buf;
-    }
-    const std::vector<std::string> labs = select_labs(o);
-    fs::path work = o.work_root / "submissions" /
-                    (safe_name(name) + "-" + sha256_hex(result.source).substr(0, 12));
-    fs::path snapshot = work / "src";
-    fs::path build_dir = work / "build";
-    fs::create_directories(report_dir);
+    std::time_t now = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    result.graded_at = buf;
+    return result;
+}
 
-    // 1. Snapshot the student files, lab by lab.
+// 1. Snapshot the student files, lab by lab: one LabResult per lab (in the
+//    order of `labs`), failed where a file is missing; returns the labs to build.
+std::vector<std::string> snapshot_labs(const GradeOptions& o, const std::vector<std::string>& labs,
+                                       const fs::path& submission, const fs::path& snapshot,
+                                       SubmissionResult& result, std::vector<LabManifest>& manifests) {
     std::vector<std::string> buildable;
-    std::vector<LabManifest> manifests;
     for (const std::string& lab : labs) {
         LabManifest m = lab_manifest(o, lab);
         LabResult lr;
@@ -378,54 +377,56 @@ SubmissionResult grade_submission(const GradeOptions& o, const fs::path& submiss
         result.labs.push_back(std::move(lr));
         manifests.push_back(std::move(m));
     }
+    return buildable;
+}
 
-    // 2. Configure once, build each lab's target on its own so that a
-    //    compile error in one lab leaves the others graded.
-    fs::path bin_dir = build_dir / "bin";
-    if (!buildable.empty()) {
-        fs::path framework = prebuilt_framework(o);
-        fs::create_directories(build_dir);
-        ProcessResult conf = sandboxed_build_step(
-            o, configure_command(o, build_dir, snapshot, false, buildable, framework), build_dir, snapshot, 300);
-        int built = 0;
-        for (LabResult& lr : result.labs) {
-            if (std::find(buildable.begin(), buildable.end(), lr.lab) == buildable.end()) continue;
-            if (conf.exit_code != 0) {
-                lr.build_ok = false;
-                lr.build_log = "configure failed:\n" + tail(conf.output, 8000);
-                continue;
-            }
-            if (progress) progress({name, "build", lr.lab, built, static_cast<int>(buildable.size()), {}, 0});
-            std::error_code ec;
-            fs::remove(bin_dir / ("lab-" + lr.lab), ec);  // never grade a stale binary
-            ProcessResult b = sandboxed_build_step(o, {"cmake", "--build", build_dir.string(), "-j",
-                                                       std::to_string(o.build_jobs), "--target", "lab-" + lr.lab},
-                                                   build_dir, snapshot, 900);
-            ++built;
-            if (b.exit_code != 0 || !fs::exists(bin_dir / ("lab-" + lr.lab), ec)) {
-                lr.build_ok = false;
-                lr.build_log = b.timed_out ? "the build took longer than 15 minutes"
-                                           : tail(with_student_file_names(b.output, snapshot / lr.lab), 12000);
-            }
+// 2. Configure once, build each lab's target on its own so that a compile
+//    error in one lab leaves the others graded.
+void build_labs(const GradeOptions& o, const std::vector<std::string>& buildable, const fs::path& build_dir,
+                const fs::path& snapshot, const std::string& name, const ProgressFn& progress,
+                SubmissionResult& result) {
+    if (buildable.empty()) return;
+    const fs::path bin_dir = build_dir / "bin";
+    fs::path framework = prebuilt_framework(o);
+    fs::create_directories(build_dir);
+    ProcessResult conf = sandboxed_build_step(
+        o, configure_command(o, build_dir, snapshot, false, buildable, framework), build_dir, snapshot, 300);
+    int built = 0;
+    for (LabResult& lr : result.labs) {
+        if (std::find(buildable.begin(), buildable.end(), lr.lab) == buildable.end()) continue;
+        if (conf.exit_code != 0) {
+            lr.build_ok = false;
+            lr.build_log = "configure failed:\n" + tail(conf.output, 8000);
+            continue;
+        }
+        if (progress) progress({name, "build", lr.lab, built, static_cast<int>(buildable.size()), {}, 0});
+        std::error_code ec;
+        fs::remove(bin_dir / ("lab-" + lr.lab), ec);  // never grade a stale binary
+        ProcessResult b = sandboxed_build_step(o, {"cmake", "--build", build_dir.string(), "-j",
+                                                   std::to_string(o.build_jobs), "--target", "lab-" + lr.lab},
+                                               build_dir, snapshot, 900);
+        ++built;
+        if (b.exit_code != 0 || !fs::exists(bin_dir / ("lab-" + lr.lab), ec)) {
+            lr.build_ok = false;
+            lr.build_log = b.timed_out ? "the build took longer than 15 minutes"
+                                       : tail(with_student_file_names(b.output, snapshot / lr.lab), 12000);
         }
     }
+}
 
-    // 3. References: the solutions' binaries, built once per grader run.
-    std::vector<std::string> live_labs;
-    for (const std::string& lab : labs)
-        if (have_solutions(o, lab)) live_labs.push_back(lab);
-    fs::path solution_bin;
-    if (!live_labs.empty()) solution_bin = build_solutions(o, live_labs);
-
-    // 4. The cases.
+// 4. The cases to run: a CaseResult in its lab for each (build_failed where
+//    the lab did not build), and the task that fills it.
+std::vector<CaseTask> case_tasks(const GradeOptions& o, const std::vector<LabManifest>& manifests,
+                                 const std::vector<std::string>& live_labs, const fs::path& bin_dir,
+                                 const fs::path& solution_bin, SubmissionResult& result) {
     std::vector<CaseTask> tasks;
-    for (std::size_t i = 0; i < labs.size(); ++i) {
+    for (std::size_t i = 0; i < manifests.size(); ++i) {
         LabResult& lr = result.labs[i];
-        const bool live = std::find(live_labs.begin(), live_labs.end(), labs[i]) != live_labs.end();
+        const bool live = std::find(live_labs.begin(), live_labs.end(), lr.lab) != live_labs.end();
         for (const CaseSpec& spec : select_cases(o, manifests[i])) {
             if (!live && !spec.golden) continue;  // no golden image to compare with
             CaseResult cr;
-            cr.lab = labs[i];
+            cr.lab = lr.lab;
             cr.name = spec.name;
             cr.scene = spec.scene;
             cr.description = spec.description;
@@ -437,40 +438,62 @@ SubmissionResult grade_submission(const GradeOptions& o, const fs::path& submiss
                 cr.message = "the lab did not build: " + first_line(lr.build_log);
             }
             lr.cases.push_back(cr);
-            CaseTask t{labs[i], spec, lr.build_ok ? bin_dir / ("lab-" + labs[i]) : fs::path(),
-                       std::find(live_labs.begin(), live_labs.end(), labs[i]) != live_labs.end()
-                           ? solution_bin / ("solution-" + labs[i]) : fs::path(),
-                       lr.cases.size() - 1};
-            tasks.push_back(std::move(t));
+            tasks.push_back(CaseTask{lr.lab, spec, lr.build_ok ? bin_dir / ("lab-" + lr.lab) : fs::path(),
+                                     live ? solution_bin / ("solution-" + lr.lab) : fs::path(), lr.cases.size() - 1});
         }
     }
+    return tasks;
+}
 
+// 5. Run them, o.jobs at a time, reporting each case's start and end.
+void run_cases(const GradeOptions& o, const std::vector<CaseTask>& tasks, const std::string& name,
+               const fs::path& report_dir, const ProgressFn& progress, SubmissionResult& result) {
     if (progress) progress({name, "cases", "", 0, static_cast<int>(tasks.size()), {}, 0});
-    std::atomic<std::size_t> next{0};
     std::atomic<int> done{0};
     std::mutex progress_mutex;
-    auto worker = [&] {
-        for (std::size_t i = next++; i < tasks.size(); i = next++) {
-            const CaseTask& t = tasks[i];
-            LabResult& lr = *std::find_if(result.labs.begin(), result.labs.end(),
-                                          [&](const LabResult& l) { return l.lab == t.lab; });
-            CaseResult& cr = lr.cases[t.result_index];
-            if (progress) {
-                std::lock_guard lock(progress_mutex);
-                progress({name, "begin", t.spec.name, done, static_cast<int>(tasks.size()), {}, 0});
-            }
-            run_case(o, t.spec, t.student_binary, t.reference_binary, report_dir, cr);
-            int d = ++done;
-            if (progress) {
-                std::lock_guard lock(progress_mutex);
-                progress({name, "end", t.spec.name, d, static_cast<int>(tasks.size()), cr.verdict, cr.student_seconds});
-            }
+    parallel_for(tasks.size(), o.jobs, [&](std::size_t i) {
+        const CaseTask& t = tasks[i];
+        LabResult& lr = *std::find_if(result.labs.begin(), result.labs.end(),
+                                      [&](const LabResult& l) { return l.lab == t.lab; });
+        CaseResult& cr = lr.cases[t.result_index];
+        if (progress) {
+            std::lock_guard lock(progress_mutex);
+            progress({name, "begin", t.spec.name, done, static_cast<int>(tasks.size()), {}, 0});
         }
-    };
-    std::vector<std::thread> threads;
-    int n = std::min<int>(o.jobs, static_cast<int>(tasks.size()));
-    for (int i = 0; i < n; ++i) threads.emplace_back(worker);
-    for (auto& th : threads) th.join();
+        run_case(o, t.spec, t.student_binary, t.reference_binary, report_dir, cr);
+        int d = ++done;
+        if (progress) {
+            std::lock_guard lock(progress_mutex);
+            progress({name, "end", t.spec.name, d, static_cast<int>(tasks.size()), cr.verdict, cr.student_seconds});
+        }
+    });
+}
+
+}  // namespace
+
+SubmissionResult grade_submission(const GradeOptions& o, const fs::path& submission, const std::string& name,
+                                  const fs::path& report_dir, const ProgressFn& progress) {
+    SubmissionResult result = new_result(o, submission, name);
+    const std::vector<std::string> labs = select_labs(o);
+    fs::path work = o.work_root / "submissions" /
+                    (safe_name(name) + "-" + sha256_hex(result.source).substr(0, 12));
+    fs::path snapshot = work / "src";
+    fs::path build_dir = work / "build";
+    fs::create_directories(report_dir);
+
+    std::vector<LabManifest> manifests;
+    const std::vector<std::string> buildable = snapshot_labs(o, labs, submission, snapshot, result, manifests);
+    build_labs(o, buildable, build_dir, snapshot, name, progress, result);
+
+    // 3. References: the solutions' binaries, built once per grader run.
+    std::vector<std::string> live_labs;
+    for (const std::string& lab : labs)
+        if (have_solutions(o, lab)) live_labs.push_back(lab);
+    fs::path solution_bin;
+    if (!live_labs.empty()) solution_bin = build_solutions(o, live_labs);
+
+    run_cases(o, case_tasks(o, manifests, live_labs, build_dir / "bin", solution_bin, result), name, report_dir,
+              progress, result);
     return result;
 }
 
