@@ -129,6 +129,34 @@ nlohmann::json diff_json(const DiffOptions& o, const Metrics& m) {
     return j;
 }
 
+namespace {
+
+// The heat map (PNG) and the FLIP map (PFM) that were asked for; `current`
+// names the file being written, for the message of a failure.
+void write_maps(const DiffOptions& o, const Comparison& c, std::filesystem::path& current) {
+    if (o.heatmap) {
+        current = *o.heatmap;
+        ImageRgba8 image;
+        if (o.heatmap_source == HeatMapSource::flip) {
+            image = heat_map(c.flip_map, o.heatmap_max.value_or(1.0f), o.ramp);
+        } else {
+            float top = 0.0f;
+            for (float v : c.error_map.pixels())
+                if (std::isfinite(v)) top = std::max(top, v);
+            image = heat_map(c.error_map, o.heatmap_max.value_or(top), o.ramp);
+        }
+        gfx::save_png(*o.heatmap, image);
+    }
+    if (o.flip_map) {
+        current = *o.flip_map;
+        ImageRgbF grey(c.flip_map.width(), c.flip_map.height());
+        for (std::size_t i = 0; i < grey.pixels().size(); ++i) grey.pixels()[i] = RgbF(c.flip_map.pixels()[i]);
+        gfx::save_pfm(*o.flip_map, grey);
+    }
+}
+
+}  // namespace
+
 int run_diff(const DiffOptions& o, std::ostream& out, std::ostream& err) {
     const std::string prefix = "gfx-grade diff: ";
     // Which file a failure belongs to, for the one message.
@@ -170,28 +198,7 @@ int run_diff(const DiffOptions& o, std::ostream& out, std::ostream& err) {
         const Comparison c = compare(student, reference, co);
         const Metrics& m = c.metrics;
 
-        if (o.heatmap) {
-            current = *o.heatmap;
-            ImageRgba8 image;
-            if (o.heatmap_source == HeatMapSource::flip) {
-                image = heat_map(c.flip_map, o.heatmap_max.value_or(1.0f), o.ramp);
-            } else {
-                float top = 0.0f;
-                for (float v : c.error_map.pixels())
-                    if (std::isfinite(v)) top = std::max(top, v);
-                image = heat_map(c.error_map, o.heatmap_max.value_or(top), o.ramp);
-            }
-            gfx::save_png(*o.heatmap, image);
-        }
-
-        if (o.flip_map) {
-            current = *o.flip_map;
-            ImageRgbF grey(c.flip_map.width(), c.flip_map.height());
-            for (std::size_t i = 0; i < grey.pixels().size(); ++i)
-                grey.pixels()[i] = RgbF(c.flip_map.pixels()[i]);
-            gfx::save_pfm(*o.flip_map, grey);
-        }
-
+        write_maps(o, c, current);
         if (o.json) {
             nlohmann::json j = diff_json(o, m);
             j["hdr"] = hdr;

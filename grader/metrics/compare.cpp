@@ -283,199 +283,245 @@ std::vector<double> percentiles_of(std::span<const float> v, const std::vector<d
     return out;
 }
 
+// The row buffers of one comparison: student R G B, reference R G B, the
+// error row, two grey rows and three planes of tone-mapping work.
+struct RowBuffers {
+    explicit RowBuffers(std::size_t np) : rows(12 * np, 0.0f) {
+        for (int c = 0; c < 3; ++c) {
+            st[c] = rows.data() + static_cast<std::size_t>(c) * np;
+            rf[c] = rows.data() + static_cast<std::size_t>(3 + c) * np;
+        }
+        err = rows.data() + 6 * np;
+        grey_s = rows.data() + 7 * np;
+        grey_r = rows.data() + 8 * np;
+        tone_work = rows.data() + 9 * np;
+    }
+    simd::Buffer<float> rows;
+    float* st[3];
+    float* rf[3];
+    float* err;
+    float* grey_s;
+    float* grey_r;
+    float* tone_work;  // 3 planes
+};
+
+// One pass over the rows of both images: each row is split into planes once
+// and feeds the error sums, SSIM and LDR-FLIP (HDR-FLIP, several exposures
+// over the whole image, runs after it).
+class ComparePass {
+  public:
+    ComparePass(const ImageRgbF& student, const ImageRgbF& reference, const CompareOptions& options,
+                Comparison& result)
+        : student_(student), reference_(reference), options_(options), result_(result), m_(result.metrics),
+          n_(reference.pixels().size()), w_(reference.width()), h_(reference.height()),
+          unit_(options.hdr ? 1.0 : 255.0), tolerance_(static_cast<float>(std::min(options.tolerance, 3.0e38))),
+          worst_(static_cast<std::size_t>(std::max(0, options.worst_count))),
+          padded_((w_ + simd::row_multiple - 1) / simd::row_multiple * simd::row_multiple),
+          buffers_(static_cast<std::size_t>(padded_)) {}
+
+    [[noreturn]] void reject_reference() const {
+        const std::size_t bad = count_nonfinite(reference_);
+        throw gfx::InputError(fmt::format("the reference image has {} pixel{} with NaN or Inf", bad,
+                                          bad == 1 ? "" : "s"));
+    }
+
+    void run() {
+        prepare_streams();
+        for (int y = 0; y < h_; ++y) row(y);
+        m_.nonfinite_pixels = nonfinite_.size();
+        summarize_errors();
+        list_worst();
+        if (ssim_stream_) m_.ssim = ssim_stream_->mean();
+        if (options_.compute_flip) finish_flip();
+    }
+
+  private:
+    void prepare_streams() {
+        // HDR: one exposure range from the reference serves FLIP and SSIM.
+        flip_ = options_.flip;
+        if (options_.hdr && !flip_.exposures) {
+            if (count_nonfinite(reference_) > 0) reject_reference();
+            flip_.exposures = flip_exposure_range(reference_, flip_.tone_mapper, flip_.max_exposures);
+        }
+        hdr_scale_ = options_.hdr
+                         ? static_cast<float>(std::exp2(0.5 * (flip_.exposures->start + flip_.exposures->stop)))
+                         : 1.0f;
+        if (options_.compute_flip && !options_.hdr) flip_stream_.emplace(w_, h_, flip_.pixels_per_degree);
+        if (options_.compute_ssim) ssim_stream_.emplace(w_, h_);
+        if (flip_stream_ && flip_stream_->padded_width() != padded_)
+            throw std::logic_error("compare: FLIP rows padded otherwise");
+        // The FLIP map: returned, or (compare_images) in memory kept per thread
+        // for images up to 16 megapixels, so that a grader's hundreds of
+        // comparisons do not each fault in 4 bytes a pixel of fresh pages.
+        constexpr std::size_t kept_scratch_pixels = std::size_t{1} << 24;
+        thread_local std::vector<float> scratch_map;
+        if (options_.compute_flip) {
+            if (options_.keep_flip_map) {
+                result_.flip_map = ImageF(w_, h_);
+                flip_values_ = result_.flip_map.pixels().data();
+            } else if (n_ <= kept_scratch_pixels) {
+                if (scratch_map.size() < n_) scratch_map.resize(n_);
+                flip_values_ = scratch_map.data();
+            } else {
+                oversized_map_.resize(n_);
+                flip_values_ = oversized_map_.data();
+            }
+        }
+        if (options_.keep_error_map) result_.error_map = ImageF(w_, h_);
+    }
+
+    void row(int y) {
+        RowBuffers& b = buffers_;
+        const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(w_);
+        deinterleave(&reference_.at(0, y), w_, b.rf);
+        if (any_nonfinite(b.rf, padded_)) reject_reference();
+        deinterleave(&student_.at(0, y), w_, b.st);
+        const std::size_t bad_before = nonfinite_.size();
+        if (any_nonfinite(b.st, padded_))
+            for (int x = 0; x < w_; ++x)
+                if (!finite(student_.at(x, y))) {
+                    nonfinite_.push_back(base + static_cast<std::size_t>(x));
+                    for (int c = 0; c < 3; ++c) b.st[c][x] = 0.0f;
+                }
+
+        error_row(b.st, b.rf, padded_, static_cast<float>(unit_), !options_.hdr, tolerance_, b.err, sums_);
+        for (std::size_t k = bad_before; k < nonfinite_.size(); ++k) {
+            const std::size_t x = nonfinite_[k] - base;
+            // Read as black, maybe within tolerance, but never passing.
+            if (!(b.err[x] > tolerance_)) ++sums_.failing;
+            b.err[x] = std::numeric_limits<float>::infinity();
+            sums_.row_max = b.err[x];
+        }
+        if (options_.keep_error_map) std::copy(b.err, b.err + w_, &result_.error_map.at(0, y));
+        if (!worst_.full() || sums_.row_max > worst_.threshold())
+            for (int x = 0; x < w_; ++x) worst_.offer(b.err[x], base + static_cast<std::size_t>(x));
+
+        if (ssim_stream_) {
+            if (options_.hdr) {
+                hdr_luminance_row(b.st, padded_, hdr_scale_, b.tone_work, b.grey_s);  // NaN, Inf: black
+                hdr_luminance_row(b.rf, padded_, hdr_scale_, b.tone_work, b.grey_r);
+            } else {
+                ldr_luminance_row(b.st, padded_, b.grey_s);
+                ldr_luminance_row(b.rf, padded_, b.grey_r);
+            }
+            ssim_stream_->push(b.grey_s, b.grey_r);
+        }
+        if (flip_stream_) {
+            flip_stream_->push(b.st, b.rf);
+            int done_row = 0;
+            const float* values = nullptr;
+            while (flip_stream_->pop(done_row, values)) take_flip_row(done_row, values);
+        }
+    }
+
+    // Non-finite student pixels read as black everywhere, and 1 in the FLIP map.
+    void take_flip_row(int y, const float* values) {
+        float* out = flip_values_ + static_cast<std::size_t>(y) * static_cast<std::size_t>(w_);
+        std::copy(values, values + w_, out);
+        const std::size_t end = static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(w_);
+        for (; flip_bad_ < nonfinite_.size() && nonfinite_[flip_bad_] < end; ++flip_bad_)
+            out[nonfinite_[flip_bad_] - (end - static_cast<std::size_t>(w_))] = 1.0f;
+        flip_total_ += sum_row(out, w_);
+    }
+
+    void summarize_errors() {
+        m_.failing_pixels = sums_.failing;
+        const double count = static_cast<double>(n_);
+        for (std::size_t c = 0; c < 3; ++c) {
+            m_.channel_max_error[c] = sums_.max[c];
+            m_.channel_mean_error[c] = sums_.sum[c] / count;
+            m_.max_error = std::max(m_.max_error, m_.channel_max_error[c]);
+        }
+        m_.mean_error = (sums_.sum[0] + sums_.sum[1] + sums_.sum[2]) / (3.0 * count);
+        m_.fail_share = static_cast<double>(m_.failing_pixels) / count;
+        const double mse = sums_.squares / (unit_ * unit_ * 3.0 * count);
+        double peak = 1.0;
+        if (options_.hdr && sums_.peak > 0) peak = sums_.peak;
+        m_.psnr = mse > 0 ? 10.0 * std::log10(peak * peak / mse) : std::numeric_limits<double>::infinity();
+    }
+
+    void list_worst() {
+        for (const auto& [error, index] : worst_.entries()) {
+            WorstPixel p;
+            p.x = static_cast<int>(index % static_cast<std::size_t>(m_.width));
+            p.row = static_cast<int>(index / static_cast<std::size_t>(m_.width));
+            p.error = error;
+            const RgbF& a = student_.pixels()[index];  // the raw values, NaN included
+            const RgbF& b = reference_.pixels()[index];
+            for (int c = 0; c < 3; ++c) {
+                p.student.push_back(static_cast<double>(a[c]) * unit_);
+                p.reference.push_back(static_cast<double>(b[c]) * unit_);
+            }
+            m_.worst.push_back(std::move(p));
+        }
+    }
+
+    void finish_flip() {
+        if (options_.hdr) {
+            ImageRgbF cleaned;  // HDR-FLIP reads whole images: the student's, cleaned, if need be
+            if (!nonfinite_.empty()) {
+                cleaned = student_;
+                for (std::size_t i : nonfinite_) cleaned.pixels()[i] = RgbF(0.0f);
+            }
+            const ImageF map = flip_hdr(nonfinite_.empty() ? student_ : cleaned, reference_, flip_);
+            for (int y = 0; y < h_; ++y) take_flip_row(y, &map.at(0, y));
+        }
+        m_.flip_mean = flip_total_ / static_cast<double>(n_);
+        const auto p = percentiles_of(std::span<const float>(flip_values_, n_), {50.0, 95.0, 99.0});
+        m_.flip_p50 = p[0];
+        m_.flip_p95 = p[1];
+        m_.flip_p99 = p[2];
+    }
+
+    const ImageRgbF& student_;
+    const ImageRgbF& reference_;
+    const CompareOptions& options_;
+    Comparison& result_;
+    Metrics& m_;
+    const std::size_t n_;
+    const int w_, h_;
+    const double unit_;
+    const float tolerance_;
+    FlipOptions flip_;
+    float hdr_scale_ = 1.0f;
+    std::optional<FlipStream> flip_stream_;
+    std::optional<SsimStream> ssim_stream_;
+    std::vector<float> oversized_map_;
+    float* flip_values_ = nullptr;
+    ErrorSums sums_;
+    WorstList worst_;
+    const int padded_;
+    RowBuffers buffers_;
+    // Non-finite student pixels' indices, in order, for the error map, the
+    // FLIP map and the worst list.
+    std::vector<std::size_t> nonfinite_;
+    double flip_total_ = 0;
+    std::size_t flip_bad_ = 0;  // the next entry of `nonfinite_` that FLIP has not yet seen
+};
+
 }  // namespace
 
 std::vector<double> percentiles(const std::vector<float>& v, const std::vector<double>& qs) {
     return percentiles_of(v, qs);
 }
 
-// One pass over the rows of both images: each row is split into planes once
-// and feeds the error sums, SSIM and LDR-FLIP (HDR-FLIP, several exposures
-// over the whole image, runs after it).
 Comparison compare(const ImageRgbF& student, const ImageRgbF& reference,
                    const CompareOptions& options) {
     if (student.width() != reference.width() || student.height() != reference.height())
         throw gfx::InputError(fmt::format("image sizes differ: student {}x{}, reference {}x{}",
                                           student.width(), student.height(), reference.width(),
                                           reference.height()));
-    const std::size_t n = reference.pixels().size();
-    auto reject_reference = [&] {
-        const std::size_t bad = count_nonfinite(reference);
-        throw gfx::InputError(fmt::format("the reference image has {} pixel{} with NaN or Inf", bad,
-                                          bad == 1 ? "" : "s"));
-    };
-
     Comparison result;
     Metrics& m = result.metrics;
     m.width = reference.width();
     m.height = reference.height();
     m.channel_max_error.assign(3, 0.0);
     m.channel_mean_error.assign(3, 0.0);
-    if (n == 0) {
+    if (reference.pixels().empty()) {
         m.psnr = std::numeric_limits<double>::infinity();
         return result;
     }
-    const int w = m.width, h = m.height;
-    const bool ldr_flip = options.compute_flip && !options.hdr;
-
-    // HDR: one exposure range from the reference serves FLIP and SSIM.
-    FlipOptions flip = options.flip;
-    if (options.hdr && !flip.exposures) {
-        if (count_nonfinite(reference) > 0) reject_reference();
-        flip.exposures = flip_exposure_range(reference, flip.tone_mapper, flip.max_exposures);
-    }
-    const float hdr_scale =
-        options.hdr ? static_cast<float>(std::exp2(0.5 * (flip.exposures->start + flip.exposures->stop)))
-                    : 1.0f;
-
-    std::optional<FlipStream> flip_stream;
-    if (ldr_flip) flip_stream.emplace(w, h, flip.pixels_per_degree);
-    std::optional<SsimStream> ssim_stream;
-    if (options.compute_ssim) ssim_stream.emplace(w, h);
-
-    // The FLIP map: returned, or (compare_images) in memory kept per thread
-    // for images up to 16 megapixels, so that a grader's hundreds of
-    // comparisons do not each fault in 4 bytes a pixel of fresh pages.
-    constexpr std::size_t kept_scratch_pixels = std::size_t{1} << 24;
-    thread_local std::vector<float> scratch_map;
-    std::vector<float> oversized_map;
-    float* flip_values = nullptr;
-    if (options.compute_flip) {
-        if (options.keep_flip_map) {
-            result.flip_map = ImageF(w, h);
-            flip_values = result.flip_map.pixels().data();
-        } else if (n <= kept_scratch_pixels) {
-            if (scratch_map.size() < n) scratch_map.resize(n);
-            flip_values = scratch_map.data();
-        } else {
-            oversized_map.resize(n);
-            flip_values = oversized_map.data();
-        }
-    }
-    if (options.keep_error_map) result.error_map = ImageF(w, h);
-
-    const double unit = options.hdr ? 1.0 : 255.0;
-    const float tolerance = static_cast<float>(std::min(options.tolerance, 3.0e38));
-    ErrorSums sums;
-    WorstList worst(static_cast<std::size_t>(std::max(0, options.worst_count)));
-    const int padded = (w + simd::row_multiple - 1) / simd::row_multiple * simd::row_multiple;
-    if (flip_stream && flip_stream->padded_width() != padded)
-        throw std::logic_error("compare: FLIP rows padded otherwise");
-    const std::size_t np = static_cast<std::size_t>(padded);
-    // Student R G B, reference R G B, error, two grey rows.
-    simd::Buffer<float> rows(12 * np, 0.0f);
-    float* st[3] = {rows.data(), rows.data() + np, rows.data() + 2 * np};
-    float* rf[3] = {rows.data() + 3 * np, rows.data() + 4 * np, rows.data() + 5 * np};
-    float* err = rows.data() + 6 * np;
-    float* grey_s = rows.data() + 7 * np;
-    float* grey_r = rows.data() + 8 * np;
-    float* tone_work = rows.data() + 9 * np;  // 3 planes
-
-    // Non-finite student pixels read as black everywhere; their indices, in
-    // order, for the error map, the FLIP map and the worst list.
-    std::vector<std::size_t> nonfinite;
-    ImageRgbF cleaned;  // HDR-FLIP reads whole images: the student's, cleaned, if need be
-    double flip_total = 0;
-    std::size_t flip_bad = 0;  // the next entry of `nonfinite` that FLIP has not yet seen
-    auto take_flip_row = [&](int y, const float* values) {
-        float* out = flip_values + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-        std::copy(values, values + w, out);
-        const std::size_t end = static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(w);
-        for (; flip_bad < nonfinite.size() && nonfinite[flip_bad] < end; ++flip_bad)
-            out[nonfinite[flip_bad] - (end - static_cast<std::size_t>(w))] = 1.0f;
-        flip_total += sum_row(out, w);
-    };
-
-    for (int y = 0; y < h; ++y) {
-        const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-        deinterleave(&reference.at(0, y), w, rf);
-        if (any_nonfinite(rf, padded)) reject_reference();
-        deinterleave(&student.at(0, y), w, st);
-        const std::size_t bad_before = nonfinite.size();
-        if (any_nonfinite(st, padded))
-            for (int x = 0; x < w; ++x)
-                if (!finite(student.at(x, y))) {
-                    nonfinite.push_back(base + static_cast<std::size_t>(x));
-                    for (int c = 0; c < 3; ++c) st[c][x] = 0.0f;
-                }
-
-        error_row(st, rf, padded, static_cast<float>(unit), !options.hdr, tolerance, err, sums);
-        for (std::size_t k = bad_before; k < nonfinite.size(); ++k) {
-            const std::size_t x = nonfinite[k] - base;
-            // Read as black, maybe within tolerance, but never passing.
-            if (!(err[x] > tolerance)) ++sums.failing;
-            err[x] = std::numeric_limits<float>::infinity();
-            sums.row_max = err[x];
-        }
-        if (options.keep_error_map) std::copy(err, err + w, &result.error_map.at(0, y));
-        if (!worst.full() || sums.row_max > worst.threshold())
-            for (int x = 0; x < w; ++x) worst.offer(err[x], base + static_cast<std::size_t>(x));
-
-        if (ssim_stream) {
-            if (options.hdr) {
-                hdr_luminance_row(st, padded, hdr_scale, tone_work, grey_s);  // NaN, Inf: black
-                hdr_luminance_row(rf, padded, hdr_scale, tone_work, grey_r);
-            } else {
-                ldr_luminance_row(st, padded, grey_s);
-                ldr_luminance_row(rf, padded, grey_r);
-            }
-            ssim_stream->push(grey_s, grey_r);
-        }
-        if (flip_stream) {
-            flip_stream->push(st, rf);
-            int row = 0;
-            const float* values = nullptr;
-            while (flip_stream->pop(row, values)) take_flip_row(row, values);
-        }
-    }
-    m.nonfinite_pixels = nonfinite.size();
-
-    m.failing_pixels = sums.failing;
-    const double count = static_cast<double>(n);
-    for (std::size_t c = 0; c < 3; ++c) {
-        m.channel_max_error[c] = sums.max[c];
-        m.channel_mean_error[c] = sums.sum[c] / count;
-        m.max_error = std::max(m.max_error, m.channel_max_error[c]);
-    }
-    m.mean_error = (sums.sum[0] + sums.sum[1] + sums.sum[2]) / (3.0 * count);
-    m.fail_share = static_cast<double>(m.failing_pixels) / count;
-    const double mse = sums.squares / (unit * unit * 3.0 * count);
-    double peak = 1.0;
-    if (options.hdr && sums.peak > 0) peak = sums.peak;
-    m.psnr =
-        mse > 0 ? 10.0 * std::log10(peak * peak / mse) : std::numeric_limits<double>::infinity();
-
-    for (const auto& [error, index] : worst.entries()) {
-        WorstPixel p;
-        p.x = static_cast<int>(index % static_cast<std::size_t>(m.width));
-        p.row = static_cast<int>(index / static_cast<std::size_t>(m.width));
-        p.error = error;
-        const RgbF& a = student.pixels()[index];  // the raw values, NaN included
-        const RgbF& b = reference.pixels()[index];
-        for (int c = 0; c < 3; ++c) {
-            p.student.push_back(static_cast<double>(a[c]) * unit);
-            p.reference.push_back(static_cast<double>(b[c]) * unit);
-        }
-        m.worst.push_back(std::move(p));
-    }
-
-    if (ssim_stream) m.ssim = ssim_stream->mean();
-
-    if (options.compute_flip) {
-        if (options.hdr) {
-            if (!nonfinite.empty()) {
-                cleaned = student;
-                for (std::size_t i : nonfinite) cleaned.pixels()[i] = RgbF(0.0f);
-            }
-            const ImageF map = flip_hdr(nonfinite.empty() ? student : cleaned, reference, flip);
-            for (int y = 0; y < h; ++y) take_flip_row(y, &map.at(0, y));
-        }
-        m.flip_mean = flip_total / count;
-        const auto p = percentiles_of(std::span<const float>(flip_values, n), {50.0, 95.0, 99.0});
-        m.flip_p50 = p[0];
-        m.flip_p95 = p[1];
-        m.flip_p99 = p[2];
-    }
+    ComparePass(student, reference, options, result).run();
     return result;
 }
 

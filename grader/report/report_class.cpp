@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string_view>
 
 #include "report/report.h"
 #include "report/report_internal.h"
@@ -105,23 +106,24 @@ std::string class_summary_csv(const std::vector<SubmissionResult>& results) {
     return out;
 }
 
-std::string class_summary_html(const std::vector<SubmissionResult>& results,
-                               const std::vector<std::filesystem::path>& report_links) {
-    const std::vector<std::string> labs = lab_columns(results);
-    const auto cls = [](Verdict v) {
-        switch (detail::outcome(v)) {
-            case detail::Outcome::passed:
-                return "ok";
-            case detail::Outcome::failure:
-                return "fail";
-            case detail::Outcome::error:
-                return "err";
-            case detail::Outcome::skipped:
-                return "skip";
-        }
-        return "err";
-    };
-    std::string out = R"(<!DOCTYPE html>
+namespace {
+
+// The CSS class of a verdict's count badge.
+const char* verdict_class(Verdict v) {
+    switch (detail::outcome(v)) {
+        case detail::Outcome::passed:
+            return "ok";
+        case detail::Outcome::failure:
+            return "fail";
+        case detail::Outcome::error:
+            return "err";
+        case detail::Outcome::skipped:
+            return "skip";
+    }
+    return "err";
+}
+
+constexpr std::string_view class_page_head = R"(<!DOCTYPE html>
 <html lang="en">
 <head>
 <meta charset="utf-8">
@@ -143,6 +145,14 @@ tr.mean td { font-weight: 600; background: #f6f8fa; }
 </head>
 <body>
 )";
+
+}  // namespace
+
+std::string class_summary_html(const std::vector<SubmissionResult>& results,
+                               const std::vector<std::filesystem::path>& report_links) {
+    const std::vector<std::string> labs = lab_columns(results);
+    const auto cls = verdict_class;
+    std::string out(class_page_head);
     out +=
         fmt::format("<h1>Class summary</h1>\n<p>{} submissions, {} labs</p>\n<p class=\"legend\">",
                     results.size(), labs.size());
