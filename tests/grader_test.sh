@@ -158,6 +158,28 @@ solutions_full)
 bless_check)
     "$grader" bless --check --work "$work" >"$tmp/log" 2>&1 || { cat "$tmp/log"; fail "the solutions do not reproduce the golden images"; }
     ;;
+release_manifests)
+    # The released lab.toml of every lab holds exactly the visible cases of
+    # the repository's, and no hidden case's name (seconds: no build).
+    "$grader" release "$tmp/release" --work "$work" --quiet >"$tmp/log" 2>&1 || { cat "$tmp/log"; fail "release failed"; }
+    python3 - "$src" "$tmp/release" <<'PY' || fail "a released lab.toml differs from the visible part of the repository's"
+import pathlib, sys, tomllib
+src, rel = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
+tomls = sorted((src / "labs").glob("*/lab.toml"))
+assert tomls, "no labs"
+for toml in tomls:
+    lab = toml.parent.name
+    full = tomllib.loads(toml.read_text())
+    released_text = (rel / "labs" / lab / "lab.toml").read_text()
+    released = tomllib.loads(released_text)
+    hidden = [c for c in full.get("case", []) if c.get("hidden")]
+    visible = [c for c in full.get("case", []) if not c.get("hidden")]
+    assert released.get("case", []) == visible, f"{lab}: the released cases are not the visible ones"
+    assert {k: v for k, v in released.items() if k != "case"} == {k: v for k, v in full.items() if k != "case"}, lab
+    for c in hidden:
+        assert f'"{c["name"]}"' not in released_text, f"{lab}: hidden case {c['name']} named in the release"
+PY
+    ;;
 release)
     "$grader" release "$tmp/release" --work "$work" >"$tmp/log" 2>&1 || { cat "$tmp/log"; fail "release failed"; }
     [[ ! -e $tmp/release/solutions ]] || fail "solutions/ released"
