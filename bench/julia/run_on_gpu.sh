@@ -73,7 +73,7 @@ if want sanitize && command -v compute-sanitizer > /dev/null; then
     for tool in memcheck initcheck; do
         for mode in direct volume; do
             step "compute-sanitizer $tool, $mode"
-            timeout 45 compute-sanitizer --tool $tool --error-exitcode 9 "${run[@]}" $bin/solution-julia --scene julia \
+            timeout 30 compute-sanitizer --tool $tool --error-exitcode 9 "${run[@]}" $bin/solution-julia --scene julia \
                 --size 64x48 --param device=gpu --param mode=$mode --param volume=24 --out /tmp/san.png 2>&1 | tail -6
             echo "sanitizer rc ${PIPESTATUS[0]}"
         done
@@ -81,7 +81,7 @@ if want sanitize && command -v compute-sanitizer > /dev/null; then
 fi
 if want sweep; then
     step "sweep 320x240, CPU and GPU rows"
-    (cd /tmp && timeout 150 "${run[@]}" $bin/solution-julia --sweep /tmp/sweep --size 320x240 2>&1 | tail -5)
+    (cd /tmp && timeout 120 "${run[@]}" $bin/solution-julia --sweep /tmp/sweep --size 320x240 2>&1 | tail -5)
     cp /tmp/sweep/sweep.* "$OUT"/ 2>/dev/null
 fi
 if want interop; then
@@ -93,7 +93,7 @@ if want interop; then
     xpid=$!
     sleep 3
     echo "--- Xvfb log"; cat /tmp/xvfb.log
-    DISPLAY=:57 timeout 90 "${run[@]}" $bin/bench-julia --interop; echo "interop rc $?"
+    DISPLAY=:57 timeout 60 "${run[@]}" $bin/bench-julia --interop; echo "interop rc $?"
     kill $xpid
 fi
 step done
