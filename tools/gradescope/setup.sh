@@ -12,6 +12,11 @@ fi
 "$GFX_REPO/tools/setup.sh"
 cmake --preset default -S "$GFX_REPO" >/dev/null
 cmake --build "$GFX_REPO/build/default" -j "$(nproc)" --target gfx-grade
-# The same default work folder (REPO/build/grade) as run_autograder's.
-"$GFX_REPO/build/default/bin/gfx-grade" grade "$GFX_REPO/solutions" --quiet --out "$(mktemp -d)" ||
+# Into the work folder run_autograder uses: the same GFX_WORK (default
+# REPO/build/grade), GFX_LABS_ROOT and GFX_SOLUTIONS, passed on where set.
+args=(grade "${GFX_SOLUTIONS:-$GFX_REPO/solutions}" --quiet --out "$(mktemp -d)")
+[[ -n ${GFX_LABS_ROOT:-} ]] && args+=(--labs-root "$GFX_LABS_ROOT")
+[[ -n ${GFX_SOLUTIONS:-} ]] && args+=(--solutions "$GFX_SOLUTIONS")
+[[ -n ${GFX_WORK:-} ]] && args+=(--work "$GFX_WORK")
+"$GFX_REPO/build/default/bin/gfx-grade" "${args[@]}" ||
     echo "setup: grading the solutions did not pass every case; see above" >&2
