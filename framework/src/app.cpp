@@ -214,7 +214,8 @@ int LabApp::run_checked(int argc, char** argv) {
     // Before rendering: a mistyped key would otherwise render the default. A
     // lab's --sweep reads keys of its own and checks them itself.
     if (scene && sweep->count() == 0) {
-        for (const auto& [key, value] : request.params.values()) {
+        for (const auto& entry : request.params.values()) {
+            const std::string& key = entry.first;  // not a structured binding: Clang 14 cannot capture one
             const bool on_command_line = std::any_of(params.begin(), params.end(), [&](const std::string& p) {
                 return p.compare(0, key.size() + 1, key + "=") == 0;
             });
