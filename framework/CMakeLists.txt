@@ -1,6 +1,7 @@
 # gfx::framework: the shared library every lab links (DESIGN.md, "The framework").
 set(GFX_FRAMEWORK_SOURCES
     src/app.cpp
+    src/files.cpp
     src/image.cpp
     src/image_exr.cpp
     src/manifest.cpp

@@ -5,7 +5,7 @@
 #include "report/files.h"
 
 #include <gfx/error.h>
-#include <gfx/image.h>
+#include <gfx/files.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>

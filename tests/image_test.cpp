@@ -2,6 +2,7 @@
 // bound where it is not, the one 8-bit rounding, and a bad file of every
 // kind the loaders meet.
 #include <gfx/error.h>
+#include <gfx/files.h>
 #include <gfx/image.h>
 #include <gfx/random.h>
 #include <unistd.h>

@@ -5,6 +5,7 @@
 #include <gfx/mesh.h>
 #include <unistd.h>
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +20,10 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+// One colour a face, in gfx::CubeFace order: front, right, top, back, left, bottom.
+const std::array<glm::vec4, 6> test_face_colors = {{
+    {0, 0, 1, 1}, {0, 1, 0, 1}, {1, 0, 0, 1}, {1, 1, 0, 1}, {1, 0, 1, 1}, {0, 1, 1, 1}}};
 
 const fs::path data_dir = fs::path(GFX_TEST_DATA_DIR) / "mesh";
 
@@ -206,7 +211,7 @@ TEST_CASE("mesh: save_obj and load_obj round-trip exactly", "[mesh]") {
     CHECK(back.materials[1].diffuse == maze.materials[1].diffuse);
     CHECK(back.materials[1].diffuse_texture == dir / "tex" / "bricks.png");
 
-    gfx::Mesh cube = gfx::make_cube(1.0f);  // with colours
+    gfx::Mesh cube = gfx::make_cube(1.0f, test_face_colors);  // with colours
     gfx::save_obj(dir / "cube.obj", cube);
     gfx::Mesh cube_back = gfx::load_obj(dir / "cube.obj");
     CHECK(cube_back.has_colors());
@@ -263,8 +268,14 @@ TEST_CASE("mesh: the shipped assets load, closed and outward", "[mesh]") {
     }
 }
 
-TEST_CASE("mesh: the six-coloured cube", "[mesh]") {
-    const gfx::Mesh cube = gfx::make_cube(2.0f);
+TEST_CASE("mesh: the cube, and one colour a face", "[mesh]") {
+    const gfx::Mesh bare = gfx::make_cube(2.0f);
+    CHECK_FALSE(bare.has_colors());
+    const gfx::Mesh cube = gfx::make_cube(2.0f, test_face_colors);
+    CHECK(cube.positions == bare.positions);
+    CHECK(cube.normals == bare.normals);
+    CHECK(cube.uvs == bare.uvs);
+    CHECK(cube.indices == bare.indices);
     REQUIRE(gfx::mesh_problem(cube).empty());
     CHECK(cube.triangle_count() == 12);
     CHECK(cube.vertex_count() == 24);
@@ -301,7 +312,6 @@ TEST_CASE("mesh: the six-coloured cube", "[mesh]") {
         }
     }
     CHECK(seen.size() == 6);
-    CHECK(gfx::cube_face_colors[static_cast<int>(gfx::CubeFace::left)] == glm::vec4(1, 0, 1, 1));
     gfx::Bounds b = gfx::bounds(cube);
     CHECK(b.min == glm::vec3(-1.0f));
     CHECK(b.max == glm::vec3(1.0f));

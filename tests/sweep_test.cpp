@@ -2,6 +2,7 @@
 // (log where the values span a decade), and LabApp's --sweep flag end to end.
 #include <gfx/app.h>
 #include <gfx/error.h>
+#include <gfx/files.h>
 #include <gfx/sweep.h>
 
 #include <catch2/catch.hpp>

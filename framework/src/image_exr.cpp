@@ -8,6 +8,7 @@
 // the image (its origin is dropped). Writing stores 32-bit float R, G, B with
 // ZIP compression: lossless, so a float image reads back bit for bit.
 #include <gfx/error.h>
+#include <gfx/files.h>
 #include <gfx/image.h>
 
 #include <ImfChannelList.h>

@@ -1,5 +1,5 @@
 #include <gfx/error.h>
-#include <gfx/image.h>
+#include <gfx/files.h>
 #include <gfx/mesh.h>
 #include <gfx/random.h>
 #include <tiny_obj_loader.h>
@@ -787,6 +787,13 @@ Mesh make_torus(float major, float minor, int rings, int sides) {
     return m;
 }
 
+Mesh make_cube(float size, const std::array<glm::vec4, 6>& face_colors) {
+    Mesh m = make_cube(size);
+    for (int f = 0; f < 6; ++f)
+        for (int k = 0; k < 4; ++k) m.colors.push_back(face_colors[static_cast<std::size_t>(f)]);
+    return m;
+}
+
 Mesh make_cube(float size) {
     check_size("make_cube", size);
     const float h = 0.5f * size;
@@ -802,7 +809,6 @@ Mesh make_cube(float size) {
     Mesh m;
     for (int f = 0; f < 6; ++f) {
         add_quad(m, frames[f][0] * h, frames[f][0], frames[f][1], frames[f][2], h);
-        for (int k = 0; k < 4; ++k) m.colors.push_back(cube_face_colors[f]);
     }
     return m;
 }

@@ -1,6 +1,7 @@
 #include <gfx/sweep.h>
 
 #include <gfx/error.h>
+#include <gfx/files.h>
 
 #include <algorithm>
 #include <chrono>

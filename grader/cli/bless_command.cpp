@@ -1,6 +1,7 @@
 // gfx-grade bless [--check]: render the golden images (and their
 // MANIFEST.json) from the solutions, or compare a fresh rendering with them.
 #include <gfx/error.h>
+#include <gfx/files.h>
 #include <gfx/image.h>
 
 #include <fmt/format.h>

@@ -1,4 +1,5 @@
 #include <gfx/error.h>
+#include <gfx/files.h>
 #include <gfx/image.h>
 
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 #include "pipeline/grade.h"
 
 #include <gfx/error.h>
-#include <gfx/image.h>
+#include <gfx/files.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -1,7 +1,7 @@
 #include "pipeline/release.h"
 
 #include <gfx/error.h>
-#include <gfx/image.h>
+#include <gfx/files.h>
 
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>

@@ -1,7 +1,7 @@
 #include "report/files.h"
 
 #include <gfx/error.h>
-#include <gfx/image.h>
+#include <gfx/files.h>
 
 #include <fcntl.h>
 #include <unistd.h>

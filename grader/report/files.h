@@ -1,5 +1,5 @@
 #pragma once
-// The grader's file writes, both on gfx::write_atomically (image.h): a string
+// The grader's file writes, both on gfx::write_atomically (gfx/files.h): a string
 // written whole, and the build snapshot's write that leaves an unchanged file
 // alone. Reading is gfx::read_file and gfx::try_read_file.
 #include <filesystem>

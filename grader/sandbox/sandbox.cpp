@@ -15,7 +15,7 @@
 // as signals; a student program that calls exit(139) is reported as SIGSEGV.
 #include "sandbox/sandbox.h"
 
-#include <gfx/image.h>
+#include <gfx/files.h>
 
 #include <fcntl.h>
 #include <fmt/format.h>

@@ -3,6 +3,7 @@
 #include "scenes.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -121,9 +122,19 @@ DrawItem triangle_item(float tilt_degrees) {
     return item;
 }
 
+// The cube's face colours in gfx::CubeFace order: those of the zbuffer lab's
+// cube, so that the two labs' cube scenes look alike.
+constexpr std::array<glm::vec4, 6> cube_face_colors = {{
+    {0.0f, 0.0f, 1.0f, 1.0f},  // front  (+z): blue
+    {0.0f, 1.0f, 0.0f, 1.0f},  // right  (+x): green
+    {1.0f, 0.0f, 0.0f, 1.0f},  // top    (+y): red
+    {1.0f, 1.0f, 0.0f, 1.0f},  // back   (-z): yellow
+    {1.0f, 0.0f, 1.0f, 1.0f},  // left   (-x): purple
+    {0.0f, 1.0f, 1.0f, 1.0f},  // bottom (-y): cyan
+}};
+
 gfx::Mesh cube_mesh() {
-    gfx::Mesh m = gfx::make_cube(1.5f);
-    return m;  // a colour, a normal and uvs 0..1 per face
+    return gfx::make_cube(1.5f, cube_face_colors);  // a colour, a normal and uvs 0..1 per face
 }
 
 // Object positions become the uvs (x, y), as the Balls scene specifies.

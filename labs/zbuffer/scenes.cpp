@@ -113,7 +113,7 @@ std::vector<Face> mesh_faces(const gfx::Mesh& mesh, const glm::vec4& color) {
 
 std::vector<Face> cube_faces(bool reverse) {
     // Faces in gfx::CubeFace order, two triangles each, counter-clockwise from outside.
-    return reversed(mesh_faces(gfx::make_cube(2.0f)), reverse);
+    return reversed(mesh_faces(gfx::make_cube(2.0f, cube_face_colors)), reverse);
 }
 
 std::vector<std::string> cube_views() {

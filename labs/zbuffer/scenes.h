@@ -2,6 +2,7 @@
 // Given code of the zbuffer lab: the 3D part (camera to window space) and the
 // scenes. Every scene builds its triangles here and draws them through the
 // rasterizer (raster.h) and your functions (zbuffer.cpp).
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -42,16 +43,25 @@ std::vector<Triangle> project(const std::vector<Face>& faces, const gfx::Camera&
 
 // ---- the scenes' geometry --------------------------------------------------
 
-// The six face colours of the cube (gfx::make_cube's), in drawing order.
-inline const glm::vec4 cube_front = gfx::cube_face_colors[0];   // +z blue
-inline const glm::vec4 cube_right = gfx::cube_face_colors[1];   // +x green
-inline const glm::vec4 cube_top = gfx::cube_face_colors[2];     // +y red
-inline const glm::vec4 cube_back = gfx::cube_face_colors[3];    // -z yellow
-inline const glm::vec4 cube_left = gfx::cube_face_colors[4];    // -x purple
-inline const glm::vec4 cube_bottom = gfx::cube_face_colors[5];  // -y cyan
+// The six-coloured cube's face colours, in gfx::CubeFace order (the order the
+// faces are drawn in).
+inline constexpr std::array<glm::vec4, 6> cube_face_colors = {{
+    {0.0f, 0.0f, 1.0f, 1.0f},  // front  (+z): blue
+    {0.0f, 1.0f, 0.0f, 1.0f},  // right  (+x): green
+    {1.0f, 0.0f, 0.0f, 1.0f},  // top    (+y): red
+    {1.0f, 1.0f, 0.0f, 1.0f},  // back   (-z): yellow
+    {1.0f, 0.0f, 1.0f, 1.0f},  // left   (-x): purple
+    {0.0f, 1.0f, 1.0f, 1.0f},  // bottom (-y): cyan
+}};
+inline constexpr glm::vec4 cube_front = cube_face_colors[0];
+inline constexpr glm::vec4 cube_right = cube_face_colors[1];
+inline constexpr glm::vec4 cube_top = cube_face_colors[2];
+inline constexpr glm::vec4 cube_back = cube_face_colors[3];
+inline constexpr glm::vec4 cube_left = cube_face_colors[4];
+inline constexpr glm::vec4 cube_bottom = cube_face_colors[5];
 
-// The cube [-1, 1]^3 (gfx::make_cube(2)): two triangles per face, faces in
-// the order above (front, right, top, back, left, bottom), or reversed.
+// The cube [-1, 1]^3 (gfx::make_cube(2, cube_face_colors)): two triangles per
+// face, faces in the order above (front, right, top, back, left, bottom), or reversed.
 std::vector<Face> cube_faces(bool reverse = false);
 // Named views of the cube: front, right, top, back, left, bottom, corner
 // (front, right and top visible), opposite (back, left, bottom), low.

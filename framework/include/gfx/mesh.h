@@ -14,6 +14,7 @@
 // Bad files throw gfx::InputError naming the file and the problem. Bad
 // parameters of the procedural shapes (they come from --param flags) throw
 // InputError too, naming the function and the parameter.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <glm/mat4x4.hpp>
@@ -110,18 +111,13 @@ Mesh make_icosphere(float radius, int subdivisions);
 // segments around y (u), `sides` around the tube (v); seams repeat vertices.
 Mesh make_torus(float major, float minor, int rings, int sides);
 
-// The zbuffer lab's six-coloured cube of side `size`: 24 vertices (4 a face,
-// each with the face's colour and normal), 12 triangles, UVs per face.
-enum class CubeFace { front, right, top, back, left, bottom };
-inline constexpr glm::vec4 cube_face_colors[6] = {
-    {0.0f, 0.0f, 1.0f, 1.0f},  // front  (+z): blue
-    {0.0f, 1.0f, 0.0f, 1.0f},  // right  (+x): green
-    {1.0f, 0.0f, 0.0f, 1.0f},  // top    (+y): red
-    {1.0f, 1.0f, 0.0f, 1.0f},  // back   (-z): yellow
-    {1.0f, 0.0f, 1.0f, 1.0f},  // left   (-x): purple
-    {0.0f, 1.0f, 1.0f, 1.0f},  // bottom (-y): cyan
-};
+// A cube of side `size`: 24 vertices (4 a face, each with the face's normal),
+// 12 triangles (two a face, counter-clockwise from outside), UVs over [0, 1]
+// per face; the faces in CubeFace order. No colours, unless `face_colors`
+// gives one per face (in CubeFace order) for all four of its vertices.
+enum class CubeFace { front, right, top, back, left, bottom };  // +z, +x, +y, -z, -x, -y
 Mesh make_cube(float size);
+Mesh make_cube(float size, const std::array<glm::vec4, 6>& face_colors);
 
 // A square of side `size` in the xz plane at y = 0, facing +y, UVs over
 // [0, 1] with u along +x and v along -z.
