@@ -1,4 +1,4 @@
-# gfx::framework: the shared library every lab links (DESIGN.md, "The framework").
+# gfx::framework: the shared library every lab links (docs/design.md, "The layers").
 set(GFX_FRAMEWORK_SOURCES
     src/app.cpp
     src/files.cpp

@@ -1,4 +1,4 @@
-# gfx-grade: build, run, compare, score, report (DESIGN.md, "The grader").
+# gfx-grade: build, run, compare, score, report (docs/design.md, "The layers").
 #
 # One static library per folder, each linking only what it uses, so that the
 # link lines state the layers (an arrow: "may use"):

@@ -1,4 +1,4 @@
-// gfx-grade: the grader's one binary (DESIGN.md, "The grader").
+// gfx-grade: the grader's one binary (docs/design.md, "The layers").
 //
 //   gfx-grade grade [SUBMISSION] [--lab L]... [--case PATTERN]... [--out DIR]
 //   gfx-grade diff A B [--heatmap H.png] [--tolerance T] [--json]

@@ -1,5 +1,5 @@
 #pragma once
-// gfx::LabApp: the one command line every lab binary shares (DESIGN.md, "The
+// gfx::LabApp: the one command line every lab binary shares (docs/design.md, "The
 // lab contract").
 //
 //   lab-scanline --list [--json]           scenes and grading cases

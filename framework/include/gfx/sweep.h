@@ -1,9 +1,9 @@
 #pragma once
-// Error against run time (DESIGN.md, "The labs"): where a lab trades accuracy
-// for time (ray-march steps and iterations, irradiance resolution, water mesh
-// resolution), `--sweep [DIR]` renders a scene at a ladder of settings,
-// measures each image against a converged reference, and writes the rows
-// three ways:
+// Error against run time (docs/design.md, "The lab contract": --sweep):
+// where a lab trades accuracy for time (ray-march steps and iterations,
+// irradiance resolution, water mesh resolution), `--sweep [DIR]` renders a
+// scene at a ladder of settings, measures each image against a converged
+// reference, and writes the rows three ways:
 //
 //   DIR/sweep.csv   series,label,setting,error,time_ms   (one row each, for scripts)
 //   DIR/sweep.md    the same as a Markdown table, grouped by series
