@@ -58,6 +58,12 @@ file(GLOB _gfx_lab_dirs LIST_DIRECTORIES true "${GFX_LABS_ROOT}/*")
 list(SORT _gfx_lab_dirs)
 include(gfx_cuda)  # after the lab list: CUDA only where a lab being built has CUDA code
 
+# The grader compiles the labs' given code once (trusted, from its own copy)
+# and points every submission's build at it: a submission then compiles its
+# student files alone. gfx-given builds the given code of the declared labs.
+set(GFX_PREBUILT_GIVEN "" CACHE PATH
+    "A build folder of this same labs root whose gfx-given target was built: link its labs' given code")
+add_custom_target(gfx-given)
 add_subdirectory(framework)
 foreach(_dir IN LISTS _gfx_lab_dirs)
     get_filename_component(_lab "${_dir}" NAME)

@@ -142,6 +142,13 @@ labs_not_attempted)
     "$grader" grade "$src/labs" --work "$work" --out "$tmp/out" >"$tmp/log" 2>&1
     rc=$?; [[ $rc == 1 ]] || { tail -40 "$tmp/log"; fail "grading labs/ exited $rc, expected 1"; }
     stubs_verdicts "$tmp/out/report.json" "$src/labs" || fail "a stub was not 'not attempted' (or a given case did not pass)"
+    # The stubs' build compiled their student files alone: the labs' given
+    # code comes from the grader's one build of it (work/given/).
+    sub=$(find "$work/submissions" -maxdepth 1 -name 'labs-*' | head -1)
+    [[ -n $sub ]] || fail "no build of the stubs in $work/submissions"
+    objs=$(find "$sub" -path '*/given-*' -name '*.o' | head -3)
+    [[ -z $objs ]] || fail "the stubs' build compiled the labs' given code: $objs"
+    [[ -n $(find "$work/given" -path '*/given-*' -name '*.o' | head -1) ]] || fail "no prebuilt given code in $work/given"
     # Without a GPU (--cuda auto) no build compiles CUDA code: the julia lab's
     # CPU path renders its cases either way, and nvcc was a third of its build.
     if [[ ! -e /dev/nvidiactl ]]; then

@@ -166,7 +166,8 @@ namespace {
 std::vector<std::string> configure_command(const GradeOptions& o, const fs::path& build_dir,
                                            const fs::path& submission_dir, bool solutions,
                                            const std::vector<std::string>& labs,
-                                           const fs::path& prebuilt_framework = {}) {
+                                           const fs::path& prebuilt_framework = {},
+                                           const fs::path& prebuilt_given = {}) {
     std::string lab_list;
     for (const std::string& l : labs) lab_list += (lab_list.empty() ? "" : ";") + l;
     return {"cmake", "-S", o.repo.string(), "-B", build_dir.string(), "-G", "Ninja",
@@ -176,6 +177,7 @@ std::vector<std::string> configure_command(const GradeOptions& o, const fs::path
             std::string("-DGFX_BUILD_SOLUTIONS=") + (solutions ? "ON" : "OFF"),
             "-DGFX_SUBMISSION_DIR=" + submission_dir.string(), "-DGFX_LABS=" + (lab_list.empty() ? "none" : lab_list),
             "-DGFX_PREBUILT_FRAMEWORK=" + prebuilt_framework.string(),
+            "-DGFX_PREBUILT_GIVEN=" + prebuilt_given.string(),
             std::string("-DGFX_CUDA=") + (builds_cuda(o) ? "ON" : "OFF")};
 }
 
@@ -259,7 +261,7 @@ ProcessResult sandboxed_build_step(const GradeOptions& o, const std::vector<std:
     if (!sb.argv.empty() && sb.argv[0].find('/') == std::string::npos) sb.argv[0] = "/usr/bin/" + sb.argv[0];
     sb.output_dir = build_dir;
     sb.output_dir_tree = true;  // incremental: earlier runs' files are updated
-    sb.read_only = {o.repo, snapshot, o.work_root / "framework"};
+    sb.read_only = {o.repo, snapshot, o.work_root / "framework", o.work_root / "given"};
     if (o.labs_root.string().rfind(o.repo.string() + "/", 0) != 0) sb.read_only.push_back(o.labs_root);
     sb.env = {{"PATH", "/usr/local/cuda/bin:/usr/bin:/bin"}, {"HOME", build_dir.string()}, {"LANG", "C.UTF-8"},
               {"CCACHE_DISABLE", "1"}};
@@ -279,10 +281,39 @@ ProcessResult sandboxed_build_step(const GradeOptions& o, const std::vector<std:
     return out;
 }
 
+// The labs' given code, compiled once per labs root and lab selection from
+// the grader's copy (trusted, like the framework): every submission's build
+// and the solutions' link these objects and compile their student files
+// alone. A lab whose student files include a header (julia.h) has no shared
+// given code (cmake/gfx_lab.cmake) and compiles its own in each build.
+// It holds every lab graded (buildable or not): one build of it serves every
+// submission, whichever files they lack, and the solutions.
+fs::path prebuilt_given(const GradeOptions& o) {
+    std::vector<std::string> labs = select_labs(o);
+    std::sort(labs.begin(), labs.end());
+    fs::path framework = prebuilt_framework(o);
+    std::lock_guard lock(build_mutex());
+    static std::set<std::string> built;  // work folder + labs root + labs: once per run
+    std::string what = o.labs_root.string();
+    for (const std::string& l : labs) what += "\n" + l;
+    fs::path dir = o.work_root / "given" / sha256_hex(what).substr(0, 12);
+    std::string key = o.work_root.string() + "\n" + what;
+    if (built.count(key)) return dir;
+    WorkFolderLock folder_lock(dir.string() + ".lock");
+    fs::create_directories(dir);
+    ProcessResult conf = configure_unless_done(configure_command(o, dir, o.labs_root, false, labs, framework), dir);
+    if (conf.exit_code != 0) throw InputError("configuring the labs' given code failed:\n" + tail(conf.output, 4000));
+    ProcessResult b = run_process({"cmake", "--build", dir.string(), "-j", one_time_build_jobs(), "--target", "gfx-given"}, {}, 1800);
+    if (b.exit_code != 0) throw InputError("building the labs' given code failed:\n" + tail(b.output, 4000));
+    built.insert(key);
+    return dir;
+}
+
 }  // namespace
 
 fs::path build_solutions(const GradeOptions& o, const std::vector<std::string>& labs) {
     fs::path framework = prebuilt_framework(o);
+    fs::path given = prebuilt_given(o);
     std::lock_guard lock(build_mutex());
     static std::set<std::string> built;  // work folder + labs: once per run
     // A build folder per labs, solutions and lab selection: graders that share
@@ -295,7 +326,7 @@ fs::path build_solutions(const GradeOptions& o, const std::vector<std::string>& 
     if (built.count(key)) return dir / "build" / "bin";
     WorkFolderLock folder_lock(dir.string() + ".lock");
     fs::create_directories(dir);
-    ProcessResult conf = configure_unless_done(configure_command(o, dir / "build", o.labs_root, true, labs, framework), dir / "build");
+    ProcessResult conf = configure_unless_done(configure_command(o, dir / "build", o.labs_root, true, labs, framework, given), dir / "build");
     if (conf.exit_code != 0) throw InputError("configuring the solutions failed:\n" + tail(conf.output, 4000));
     std::vector<std::string> build{"cmake", "--build", (dir / "build").string(), "-j", one_time_build_jobs(), "--target"};
     for (const std::string& lab : labs) build.push_back("solution-" + lab);
@@ -388,9 +419,10 @@ void build_labs(const GradeOptions& o, const std::vector<std::string>& buildable
     if (buildable.empty()) return;
     const fs::path bin_dir = build_dir / "bin";
     fs::path framework = prebuilt_framework(o);
+    fs::path given = prebuilt_given(o);
     fs::create_directories(build_dir);
     ProcessResult conf = sandboxed_build_step(
-        o, configure_command(o, build_dir, snapshot, false, buildable, framework), build_dir, snapshot, 300);
+        o, configure_command(o, build_dir, snapshot, false, buildable, framework, given), build_dir, snapshot, 300);
     int built = 0;
     for (LabResult& lr : result.labs) {
         if (std::find(buildable.begin(), buildable.end(), lr.lab) == buildable.end()) continue;
@@ -474,7 +506,8 @@ void run_cases(const GradeOptions& o, const std::vector<CaseTask>& tasks, const 
 SubmissionResult grade_submission(const GradeOptions& o, const fs::path& submission, const std::string& name,
                                   const fs::path& report_dir, const ProgressFn& progress) {
     SubmissionResult result = new_result(o, submission, name);
-    const std::vector<std::string> labs = select_labs(o);
+    std::vector<std::string> labs = select_labs(o);
+    std::sort(labs.begin(), labs.end());
     fs::path work = o.work_root / "submissions" /
                     (safe_name(name) + "-" + sha256_hex(result.source).substr(0, 12));
     fs::path snapshot = work / "src";
