@@ -144,16 +144,16 @@ labs_not_attempted)
     stubs_verdicts "$tmp/out/report.json" "$src/labs" || fail "a stub was not 'not attempted' (or a given case did not pass)"
     # The stubs' build compiled their student files alone: the labs' given
     # code comes from the grader's one build of it (work/given/).
-    sub=$(find "$work/submissions" -maxdepth 1 -name 'labs-*' | head -1)
-    [[ -n $sub ]] || fail "no build of the stubs in $work/submissions"
-    objs=$(find "$sub" -path '*/given-*' -name '*.o' | head -3)
+    objs=$(find "$work/submissions" -path '*/given-*' -name '*.o' -newer "$tmp" | head -3)
     [[ -z $objs ]] || fail "the stubs' build compiled the labs' given code: $objs"
     [[ -n $(find "$work/given" -path '*/given-*' -name '*.o' | head -1) ]] || fail "no prebuilt given code in $work/given"
     # Without a GPU (--cuda auto) no build compiles CUDA code: the julia lab's
     # CPU path renders its cases either way, and nvcc was a third of its build.
     if [[ ! -e /dev/nvidiactl ]]; then
-        caches=$(find "$work" -name CMakeCache.txt)
-        [[ -n $caches ]] || fail "no configured build in $work"
+        # The builds this check configured (a work folder kept from before
+        # --cuda may hold older ones): newer than its temporary folder.
+        caches=$(find "$work" -name CMakeCache.txt -newer "$tmp")
+        [[ -n $caches ]] || fail "no build configured in $work"
         ! grep -l '^GFX_CUDA:BOOL=ON' $caches || fail "a build compiled CUDA on a machine without a GPU"
         grep -l '^GFX_CUDA:BOOL=OFF' $caches | grep -q /submissions/ || fail "the stubs' build was not configured without CUDA"
     fi
