@@ -334,13 +334,15 @@ PY
     [[ -n $pcase ]] || fail "no hidden case with two parameters of its own"
     echo "The last case: $pparams." >>"$r/labs/$plab/README.md"
     echo '![](images/no_such.png)' >>"$r/labs/hdr/README.md"
+    echo '      - run: echo not linted' >>"$r/.github/workflows/grade.yml"
     python3 "$src/tests/release_check.py" "$src" "$r" >"$tmp/log" 2>&1 && { cat "$tmp/log"; fail "planted leaks passed"; }
     for expected in "labs/transparency/composite.cpp: a copy of solutions/transparency/composite.cpp" \
                     "labs/zbuffer/given_copy.h: holds a function body of solutions/zbuffer/zbuffer.cpp" \
                     "tests/image_extra.cpp: holds a function body of tests/transparency_test.cpp" \
                     "labs/scanline/hidden.toml released" "docs/design.md: names hidden case $secret" \
                     "labs/$plab/README.md: states the parameters of hidden case $pcase" \
-                    "labs/hdr/README.md: image images/no_such.png is not in the release"; do
+                    "labs/hdr/README.md: image images/no_such.png is not in the release" \
+                    ".github/workflows/grade.yml: not tools/ci/student-workflow.yml"; do
         grep -qF "FAIL: $expected" "$tmp/log" || { cat "$tmp/log"; fail "not reported: $expected"; }
     done
     ;;

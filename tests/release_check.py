@@ -15,7 +15,9 @@ Fails (exit 1, one line per finding) where the release holds
   the lab uses that value for that key (two of them, or its one, in its lab's
   handout or manifest; all of them, at least two, in tests/ or docs/);
 - a handout (labs/<lab>/README.md) image link that does not resolve;
-and where the released manifests are not the repository's lab.toml files.
+and where the released manifests are not the repository's lab.toml files, or
+the students' workflow (.github/workflows/grade.yml) is missing or not the
+linted tools/ci/student-workflow.yml byte for byte.
 """
 import hashlib
 import pathlib
@@ -90,6 +92,13 @@ def main(src, rel):
         released = rel / "labs" / lab / "lab.toml"
         if not released.exists() or released.read_bytes() != (src / "labs" / lab / "lab.toml").read_bytes():
             problems.append(f"labs/{lab}/lab.toml: not the repository's")
+    # The students' workflow, where GitHub Actions runs it: tests/workflow.cmake
+    # lints tools/ci/student-workflow.yml, so the release must hold that file.
+    workflow = rel / ".github" / "workflows" / "grade.yml"
+    if not workflow.is_file():
+        problems.append(".github/workflows/grade.yml: missing (the students' workflow)")
+    elif workflow.read_bytes() != (src / "tools" / "ci" / "student-workflow.yml").read_bytes():
+        problems.append(".github/workflows/grade.yml: not tools/ci/student-workflow.yml")
     names = [c["name"] for cases in hidden.values() for c in cases]
     name_re = re.compile(r"(?<![\w.-])(%s)(?![\w-])" % "|".join(map(re.escape, names))) if names else None
     # A hidden case's parameters, where no visible case of its lab uses the

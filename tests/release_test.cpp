@@ -47,6 +47,8 @@ struct TempRepo {
         write("tests/image_test.cpp", "// the framework's\n");
         write("bench/demo/bench.cpp", "// timing the solution\n");
         write("CMakeLists.txt", "project(x)\n");
+        write("tools/ci/student-workflow.yml", "name: grade\n");
+        write(".github/workflows/ci.yml", "name: the course's own CI\n");
     }
     ~TempRepo() {
         std::error_code ec;
@@ -75,7 +77,7 @@ TEST_CASE("release: the allowlist of top-level files and folders", "[release]") 
     }
     // solutions/, bench/ and whatever nobody put on the list stay behind.
     for (const char* left : {"solutions/demo/demo.cpp", "bench/demo/bench.cpp", "notes.txt", "scratch/a.cpp",
-                             "build/default/CMakeCache.txt"}) {
+                             "build/default/CMakeCache.txt", ".github/workflows/ci.yml"}) {
         INFO(left);
         CHECK(action(left) == FileAction::leave_out);
     }
@@ -114,6 +116,10 @@ TEST_CASE("release: a repository released, with its check", "[release]") {
     CHECK_FALSE(fs::exists(dest / "bench"));
     CHECK_FALSE(fs::exists(dest / "tests/demo_test.cpp"));
     CHECK_FALSE(fs::exists(dest / "assets/reference/demo/demo.task.secret.png"));
+    // The students' workflow where GitHub Actions runs it, the course's own CI not.
+    CHECK(gfx::read_file(dest / ".github/workflows/grade.yml") == "name: grade\n");
+    CHECK(fs::exists(dest / "tools/ci/student-workflow.yml"));
+    CHECK_FALSE(fs::exists(dest / ".github/workflows/ci.yml"));
     const std::string manifest = gfx::read_file(dest / "assets/reference/demo/MANIFEST.json");
     CHECK(manifest.find("demo.task.visible") != std::string::npos);
     CHECK(manifest.find("demo.task.secret") == std::string::npos);

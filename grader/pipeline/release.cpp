@@ -96,6 +96,15 @@ bool is_lab_test(const fs::path& rel, const HiddenCases& labs) {
 
 }  // namespace
 
+// The students' workflow (tools/ci/student-workflow.yml, linted there by
+// tests/workflow.cmake) goes where GitHub Actions looks for it in the
+// students' repository; the repository's own .github/ is not released.
+const std::map<fs::path, fs::path>& mapped_files() {
+    static const std::map<fs::path, fs::path> mapped = {
+        {"tools/ci/student-workflow.yml", ".github/workflows/grade.yml"}};
+    return mapped;
+}
+
 FileAction release_file(const fs::path& rel, const HiddenCases& hidden, const fs::path& repo, std::string& content) {
     auto it = rel.begin();
     const std::string top = it->string();
@@ -171,16 +180,21 @@ ReleaseSummary write_release(const GradeOptions& o, const fs::path& dest_arg, bo
     std::error_code ec;
     fs::remove_all(staging, ec);
     for (const fs::path& rel : repository_files(o.repo)) {
-        const fs::path src = o.repo / rel, to = staging / rel;
+        const fs::path src = o.repo / rel;
         if (!fs::is_regular_file(fs::symlink_status(src, ec))) continue;  // nor a link to anything
         std::string content;
         const FileAction action = release_file(rel, hidden, o.repo, content);
         if (action == FileAction::leave_out) continue;
-        fs::create_directories(to.parent_path());
-        if (action == FileAction::rewrite) write_file_atomic(to, content);
-        else fs::copy_file(src, to);
-        fs::permissions(to, fs::status(src).permissions(), ec);
-        ++summary.files_copied;
+        std::vector<fs::path> targets = {staging / rel};
+        if (const auto mapped = mapped_files().find(rel); mapped != mapped_files().end())
+            targets.push_back(staging / mapped->second);
+        for (const fs::path& to : targets) {
+            fs::create_directories(to.parent_path());
+            if (action == FileAction::rewrite) write_file_atomic(to, content);
+            else fs::copy_file(src, to);
+            fs::permissions(to, fs::status(src).permissions(), ec);
+            ++summary.files_copied;
+        }
     }
     try {
         check_release(staging, hidden, labs);

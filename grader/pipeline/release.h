@@ -35,4 +35,9 @@ enum class FileAction { leave_out, copy, rewrite };
 FileAction release_file(const std::filesystem::path& rel, const HiddenCases& hidden,
                         const std::filesystem::path& repo, std::string& content);
 
+// Released files that the release holds a second time under another path
+// (repository path -> release path): tools/ci/student-workflow.yml as
+// .github/workflows/grade.yml, where GitHub Actions runs it.
+const std::map<std::filesystem::path, std::filesystem::path>& mapped_files();
+
 }  // namespace gfx::grade
