@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Checks the students' GitHub Actions workflow (tools/ci/student-workflow.yml).
+"""Checks the students' GitHub Actions workflow (tools/ci/student-workflow.yml) and the
+instructors' class matrix (tools/ci/class-matrix.yml).
 
-  workflow_check.py lint WORKFLOW       yamllint, then the checks below (exit 77: no yamllint)
-  workflow_check.py structure WORKFLOW  the checks below alone
-  workflow_check.py faults WORKFLOW     each check catches its fault: a copy of the workflow with
-                                        one fault each must fail, the workflow itself pass
+  workflow_check.py lint WORKFLOW [MATRIX]    yamllint, then the checks below (exit 77: no yamllint)
+  workflow_check.py structure WORKFLOW        the checks below alone
+  workflow_check.py faults WORKFLOW [MATRIX]  each check catches its fault: a copy of the workflow
+                                        with one fault each must fail, the workflow itself pass
   workflow_check.py run-steps WORKFLOW  print the `run:` commands a runner would execute after
                                         its container bootstrap, one per line (for a test that
                                         runs them locally)
@@ -12,8 +13,11 @@
 The checks: it runs on push, in Debian 12; checks out the repository; installs with
 tools/setup.sh; grades with tools/grade.sh into grade-out/ and says so explicitly where it
 grades without isolation; publishes grade-out/junit.xml and uploads grade-out/ even when the
-grade step fails; and every `uses:` is pinned to a major version. Each failure is one line
-naming what is missing; exit 1.
+grade step fails; and every `uses:` is pinned to a major version. The class matrix: a
+matrix of shard jobs, each grading `--shard` job-index + 1 of job-total after `gfx-grade
+doctor` and never --unsandboxed (that repository holds the solutions), each uploading its
+shard; then one merge job that needs them all, merges every shard and runs tools/check-merge.
+Each failure is one line naming what is missing; exit 1.
 """
 import shutil
 import subprocess
@@ -75,6 +79,65 @@ def problems(workflow):
     return found
 
 
+def matrix_problems(workflow):
+    found = []
+    jobs = workflow.get("jobs") or {}
+    shard, merge = jobs.get("shard") or {}, jobs.get("merge") or {}
+    strategy = shard.get("strategy") or {}
+    if len((strategy.get("matrix") or {}).get("shard") or []) < 2:
+        found.append("no matrix of two or more shard jobs")
+    if strategy.get("fail-fast") is not False:
+        found.append("fail-fast is on: one shard's failure would cancel the others' grading")
+    runs = [s.get("run", "") for s in shard.get("steps") or []]
+    batch = [i for i, r in enumerate(runs) if "gfx-grade batch" in r]
+    doctor = [i for i, r in enumerate(runs) if "gfx-grade doctor" in r]
+    if len(batch) != 1:
+        found.append("expected one gfx-grade batch step in the shard job")
+    else:
+        b = runs[batch[0]]
+        if "${{ strategy.job-index }} + 1" not in b or "${{ strategy.job-total }}" not in b:
+            found.append("the shard is not job-index + 1 of job-total (shards lost or graded twice)")
+        if "--unsandboxed" in b:
+            found.append("grades --unsandboxed in the repository that holds the solutions")
+        if not doctor or doctor[0] > batch[0]:
+            found.append("no gfx-grade doctor step before grading")
+    uses = [s for job in (shard, merge) for s in job.get("steps") or [] if "uses" in s]
+    for s in uses:
+        if "@v" not in s["uses"]:
+            found.append(f"action {s['uses']} is not pinned to a version")
+    if merge.get("needs") != "shard":
+        found.append("the merge job does not wait for the shards (needs: shard)")
+    merge_runs = " ".join(s.get("run", "") for s in merge.get("steps") or [])
+    if "gfx-grade merge shards/shard-*" not in merge_runs:
+        found.append("the merge job does not merge every shard")
+    if "tools/check-merge" not in merge_runs:
+        found.append("the merge job does not check the merged class (tools/check-merge)")
+    return found
+
+
+def with_matrix_fault(workflow, fault):
+    import copy
+    w = copy.deepcopy(workflow)
+    shard, merge = w["jobs"]["shard"], w["jobs"]["merge"]
+    batch = next(s for s in shard["steps"] if "gfx-grade batch" in s.get("run", ""))
+    if fault == "fixed shard count":
+        batch["run"] = batch["run"].replace("${{ strategy.job-total }}", "4")
+    elif fault == "unsandboxed":
+        batch["run"] += " --unsandboxed"
+    elif fault == "no doctor":
+        shard["steps"] = [s for s in shard["steps"] if "gfx-grade doctor" not in s.get("run", "")]
+    elif fault == "fail fast":
+        shard["strategy"]["fail-fast"] = True
+    elif fault == "merge does not wait":
+        merge.pop("needs")
+    elif fault == "no check":
+        merge["steps"] = [s for s in merge["steps"] if "tools/check-merge" not in s.get("run", "")]
+    return w
+
+
+MATRIX_FAULTS = ["fixed shard count", "unsandboxed", "no doctor", "fail fast", "merge does not wait", "no check"]
+
+
 def with_fault(workflow, fault):
     """A deep copy of `workflow` with one fault put in."""
     import copy
@@ -104,11 +167,13 @@ FAULTS = ["no push", "sandbox silently off", "report elsewhere", "upload only on
 
 
 def main():
-    if len(sys.argv) != 3 or sys.argv[1] not in ("lint", "structure", "faults", "run-steps"):
-        print(__doc__.strip().splitlines()[2], file=sys.stderr)
+    if len(sys.argv) not in (3, 4) or sys.argv[1] not in ("lint", "structure", "faults", "run-steps"):
+        print(__doc__.strip().splitlines()[3], file=sys.stderr)
         return 2
     command, path = sys.argv[1], sys.argv[2]
+    matrix_path = sys.argv[3] if len(sys.argv) == 4 else None
     workflow = load(path)
+    matrix = load(matrix_path) if matrix_path else None
     if command == "run-steps":
         _, steps = steps_of(workflow)
         # The first step bootstraps git inside the bare container (apt-get): not for a local run.
@@ -125,18 +190,30 @@ def main():
             if not problems(with_fault(workflow, fault)):
                 print(f"{path}: the fault '{fault}' passes the checks")
                 failed = 1
-        print(f"workflow: {len(FAULTS)} faults, each caught" if not failed else "workflow: a fault was missed")
+        if matrix:
+            if matrix_problems(matrix):
+                print(f"{matrix_path}: the matrix itself fails its checks: {matrix_problems(matrix)}")
+                failed = 1
+            for fault in MATRIX_FAULTS:
+                if not matrix_problems(with_matrix_fault(matrix, fault)):
+                    print(f"{matrix_path}: the fault '{fault}' passes the checks")
+                    failed = 1
+        count = len(FAULTS) + (len(MATRIX_FAULTS) if matrix else 0)
+        print(f"workflow: {count} faults, each caught" if not failed else "workflow: a fault was missed")
         return failed
     if command == "lint":
         if not shutil.which("yamllint"):
             print("workflow: yamllint is not installed (tools/setup.sh --test installs it): skipped")
             return 77
-        lint = subprocess.run(["yamllint", "-f", "parsable", "-d", YAMLLINT_CONFIG, path])
+        lint = subprocess.run(["yamllint", "-f", "parsable", "-d", YAMLLINT_CONFIG, path] +
+                              ([matrix_path] if matrix_path else []))
         if lint.returncode != 0:
             return 1
-    found = problems(workflow)
+    found = [f"{path}: {p}" for p in problems(workflow)]
+    if matrix:
+        found += [f"{matrix_path}: {p}" for p in matrix_problems(matrix)]
     for p in found:
-        print(f"{path}: {p}")
+        print(p)
     return 1 if found else 0
 
 

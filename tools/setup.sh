@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages gfxlabs needs. Idempotent: silent when every
-# package is already there. Usage: tools/setup.sh [--test]  (--test adds the
-# packages only the test suite needs: Xvfb, Chromium, scikit-image...)
+# package is already there. Usage: tools/setup.sh [--test] [--slurm]  (--test adds
+# the packages only the test suite needs: Xvfb, Chromium, scikit-image...;
+# --slurm those of tools/slurm-grade's one-node cluster, which no test needs)
 set -euo pipefail
 
 BUILD_PACKAGES=(
@@ -19,10 +20,16 @@ TEST_PACKAGES=(
     yamllint python3-yaml  # the students' workflow (tests/workflow.cmake)
 )
 
+SLURM_PACKAGES=(slurm-wlm munge)
+
 wanted=("${BUILD_PACKAGES[@]}")
-if [[ "${1:-}" == "--test" ]]; then
-    wanted+=("${TEST_PACKAGES[@]}")
-fi
+for option in "$@"; do
+    case "$option" in
+        --test) wanted+=("${TEST_PACKAGES[@]}") ;;
+        --slurm) wanted+=("${SLURM_PACKAGES[@]}") ;;
+        *) echo "setup: unknown option $option (tools/setup.sh [--test] [--slurm])" >&2; exit 2 ;;
+    esac
+done
 
 missing=()
 for pkg in "${wanted[@]}"; do
