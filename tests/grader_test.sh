@@ -57,6 +57,17 @@ fixture_solutions)
     json 'assert r["score"]==8 and len(r["tests"])==5, r' "$tmp/out/results.json" || fail "bad results.json"
     grep -q "fixture.shade.gradient" "$tmp/log" || fail "terminal table lacks the cases"
     xmllint --noout --schema "$src/tests/report/junit.xsd" "$tmp/out/junit.xml" || fail "junit.xml does not validate"
+    # A copy of the same labs elsewhere (a release, a second checkout) compiles
+    # no given code again: the grader finds its build by the labs' content
+    # (pipeline/source_tree.h), not by the labs folder's path.
+    given=$(grep -l -- "-DGFX_LABS=fixture\$" "$work"/given/*/gfx-grade-configure.txt | xargs -r dirname)
+    [[ -n $given && -n $(find $given -name '*.o' | head -1) ]] || fail "no prebuilt given code of the fixture in $work/given"
+    cp -r "$src/tests/fixture_lab" "$tmp/copied-lab" && touch "$tmp/before-copy"
+    "$grader" grade "$src/tests/fixture_lab/solutions" --labs-root "$tmp/copied-lab/labs" \
+        --solutions "$tmp/copied-lab/solutions" --work "$work" "${unsandboxed[@]}" --out "$tmp/copied" >"$tmp/log" 2>&1
+    rc=$?; [[ $rc == 0 ]] || { cat "$tmp/log"; fail "grading with a copy of the labs exited $rc"; }
+    objs=$(find $given "$work"/given "$work"/shared-build -path '*fixture*' -name '*.o' -newer "$tmp/before-copy" | head -3)
+    [[ -z $objs ]] || fail "grading with a copy of the labs compiled the given code again: $objs"
     ;;
 fixture_unsandboxed)
     # Fail closed: where bubblewrap cannot run (forced off here, as

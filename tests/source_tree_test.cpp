@@ -121,3 +121,39 @@ TEST_CASE("source tree: a symbolic link in a lab is not followed", "[source_tree
     CHECK_FALSE(fs::exists(tree / "labs/demo/linked.cpp"));
     CHECK_FALSE(fs::exists(tree / "labs/demo/linked_folder"));
 }
+
+// The grader names the folders of the given code's build and of the shared
+// build by this key (grade.cpp): a copy of the same labs elsewhere (a release,
+// a second checkout) must find them, and any change of what they compile
+// must not.
+TEST_CASE("source tree: its key is the content's, not the labs folder's path", "[source_tree]") {
+    TempDir tmp;
+    const fs::path repo = tmp.path / "repo", copy = tmp.path / "elsewhere" / "release";
+    make_repo(repo);
+    fs::create_directories(copy);
+    fs::copy(repo / "labs", copy / "labs", fs::copy_options::recursive);
+    const auto key_of = [&](const fs::path& labs_root) {
+        return gfx::grade::source_tree_key(gfx::grade::read_source_tree(repo, labs_root, {"demo"}));
+    };
+    const std::string original = key_of(repo / "labs");
+    CHECK(key_of(copy / "labs") == original);
+
+    // What the tree leaves out changes nothing: the hidden cases, the handout.
+    spit(copy / "labs/demo/README.md", "another handout\n");
+    fs::remove(copy / "labs/demo/hidden.toml");
+    CHECK(key_of(copy / "labs") == original);
+
+    // The controls: a byte of given code, a lab's manifest or a file renamed
+    // makes another key.
+    spit(copy / "labs/demo/main.cpp", "// main \n");
+    CHECK(key_of(copy / "labs") != original);
+    spit(copy / "labs/demo/main.cpp", "// main\n");
+    REQUIRE(key_of(copy / "labs") == original);
+    spit(copy / "labs/demo/lab.toml", std::string(manifest) + "\n");
+    CHECK(key_of(copy / "labs") != original);
+    spit(copy / "labs/demo/lab.toml", manifest);
+    fs::rename(copy / "labs/demo/demo.h", copy / "labs/demo/demo2.h");
+    CHECK(key_of(copy / "labs") != original);
+    fs::rename(copy / "labs/demo/demo2.h", copy / "labs/demo/demo.h");
+    CHECK(key_of(copy / "labs") == original);
+}

@@ -277,24 +277,65 @@ ProcessResult sandboxed_build_step(const GradeOptions& o, const std::vector<std:
     return out;
 }
 
-// The source tree of the submissions' builds (source_tree.h), written once
-// per grader run and work folder from the grader's copy, with every lab of
-// the labs root (one tree whichever labs a grading selects, so that a
-// submission's build folder keeps its source).
-fs::path prebuilt_source_tree(const GradeOptions& o) {
+// The source tree of the submissions' builds and of the labs' given code
+// (source_tree.h), written once per grader run and work folder from the
+// grader's copy, with every lab of the labs root (one tree whichever labs a
+// grading selects, so that a submission's build folder keeps its source).
+// Its folder is named by its content, not by where the labs lie: a copy of the
+// same labs (a release, a second checkout) finds the same tree, and the builds
+// configured from it (prebuilt_given, shared_build) are reused, not redone.
+struct PrebuiltTree {
+    fs::path dir;
+    std::string key;  // source_tree_key
+};
+
+PrebuiltTree prebuilt_source_tree(const GradeOptions& o) {
     GradeOptions all_labs = o;
     all_labs.labs.clear();
     const std::vector<std::string> labs = select_labs(all_labs);
     std::lock_guard lock(build_mutex());
-    static std::set<std::string> built;
-    const std::string what = o.repo.string() + "\n" + o.labs_root.string();
-    fs::path dir = o.work_root / "source" / sha256_hex(what).substr(0, 12);
-    const std::string key = o.work_root.string() + "\n" + what;
-    if (built.count(key)) return dir;
+    static std::map<std::string, PrebuiltTree> built;  // work folder + repository + labs root: once per run
+    const std::string what = o.work_root.string() + "\n" + o.repo.string() + "\n" + o.labs_root.string();
+    auto found = built.find(what);
+    if (found != built.end()) return found->second;
+    const SourceTree tree = read_source_tree(o.repo, o.labs_root, labs);
+    const std::string key = source_tree_key(tree);
+    const fs::path dir = o.work_root / "source" / key.substr(0, 12);
     WorkFolderLock folder_lock(dir.string() + ".lock", "writing the builds' source tree");
-    write_source_tree(o.repo, o.labs_root, labs, dir);
-    built.insert(key);
-    return dir;
+    write_source_tree(tree, dir);
+    return built[what] = PrebuiltTree{dir, key};
+}
+
+// What else decides the objects of a build configured from that tree: the
+// compiler CMake would pick (its flags are in the configure command, which
+// configure_unless_done compares), once per run.
+std::string compiler_identity() {
+    static const std::string identity = [] {
+        std::string id;
+        for (const char* name : {"CXX", "CC", "CXXFLAGS", "CFLAGS", "LDFLAGS"}) {
+            const char* value = std::getenv(name);
+            id += std::string(name) + "=" + (value ? value : "") + "\n";
+        }
+        const char* cxx = std::getenv("CXX");
+        ProcessResult version = run_process({cxx && *cxx ? cxx : "c++", "--version"}, {}, 60);
+        return id + version.output.substr(0, version.output.find('\n'));
+    }();
+    return identity;
+}
+
+// The folder name of a build configured from the tree for `labs`.
+std::string tree_build_name(const GradeOptions& o, const PrebuiltTree& tree, const std::vector<std::string>& labs) {
+    std::string what = tree.key + "\n" + compiler_identity() + "\ncuda=" + (builds_cuda(o) ? "on" : "off");
+    for (const std::string& l : labs) what += "\n" + l;
+    return sha256_hex(what).substr(0, 12);
+}
+
+// The options of a build configured from the tree instead of the repository.
+GradeOptions in_tree_options(const GradeOptions& o, const fs::path& tree) {
+    GradeOptions in_tree = o;
+    in_tree.repo = tree;
+    in_tree.labs_root = tree / "labs";
+    return in_tree;
 }
 
 // A build folder configured from another source tree (one made before the
@@ -311,31 +352,32 @@ void forget_other_source(const fs::path& build_dir, const fs::path& tree) {
     fs::remove_all(build_dir, ec);
 }
 
-// The labs' given code, compiled once per labs root and lab selection from
-// the grader's copy (trusted, like the framework): every submission's build
-// and the solutions' link these objects and compile their student files
-// alone. A lab whose student files include a header (julia.h) has no shared
-// given code (cmake/gfx_lab.cmake) and compiles its own in each build.
-// It holds every lab graded (buildable or not): one build of it serves every
-// submission, whichever files they lack, and the solutions.
+// The labs' given code, compiled once per content (prebuilt_source_tree) and
+// lab selection from the grader's copy (trusted, like the framework): every
+// submission's build and the solutions' link these objects and compile their
+// student files alone. A lab whose student files include a header (julia.h)
+// has no shared given code (cmake/gfx_lab.cmake) and compiles its own in each
+// build. It holds every lab graded (buildable or not): one build of it serves
+// every submission, whichever files they lack, and the solutions.
 fs::path prebuilt_given(const GradeOptions& o) {
     std::vector<std::string> labs = select_labs(o);
     std::sort(labs.begin(), labs.end());
     fs::path framework = prebuilt_framework(o);
+    const PrebuiltTree tree = prebuilt_source_tree(o);
+    const fs::path dir = o.work_root / "given" / tree_build_name(o, tree, labs);
     std::lock_guard lock(build_mutex());
-    static std::set<std::string> built;  // work folder + labs root + labs: once per run
-    std::string what = o.labs_root.string();
-    for (const std::string& l : labs) what += "\n" + l;
-    fs::path dir = o.work_root / "given" / sha256_hex(what).substr(0, 12);
-    std::string key = o.work_root.string() + "\n" + what;
-    if (built.count(key)) return dir;
+    static std::set<std::string> built;  // once per run
+    if (built.count(dir.string())) return dir;
     WorkFolderLock folder_lock(dir.string() + ".lock", "building the labs' given code");
+    forget_other_source(dir, tree.dir);
     fs::create_directories(dir);
-    ProcessResult conf = configure_unless_done(configure_command(o, dir, o.labs_root, false, labs, framework), dir);
+    const GradeOptions in_tree = in_tree_options(o, tree.dir);
+    ProcessResult conf =
+        configure_unless_done(configure_command(in_tree, dir, in_tree.labs_root, false, labs, framework), dir);
     if (conf.exit_code != 0) throw GraderFault("configuring the labs' given code failed:\n" + tail(conf.output, 4000));
     ProcessResult b = run_process({"cmake", "--build", dir.string(), "-j", one_time_build_jobs(), "--target", "gfx-given"}, {}, 1800);
     if (b.exit_code != 0) throw GraderFault("building the labs' given code failed:\n" + tail(b.output, 4000));
-    built.insert(key);
+    built.insert(dir.string());
     return dir;
 }
 
@@ -354,23 +396,18 @@ SharedBuild shared_build(const GradeOptions& o) {
     fs::path given = prebuilt_given(o);
     // Configured from the allowlisted source tree, so that the commands a
     // submission's build runs name the tree's files, never the repository's.
-    const fs::path tree = prebuilt_source_tree(o);
+    const PrebuiltTree tree = prebuilt_source_tree(o);
+    const fs::path dir = o.work_root / "shared-build" / tree_build_name(o, tree, labs);
     std::lock_guard lock(build_mutex());
-    static std::set<std::string> configured;  // work folder + labs root + labs: once per run
-    std::string what = o.labs_root.string();
-    for (const std::string& l : labs) what += "\n" + l;
-    fs::path dir = o.work_root / "shared-build" / sha256_hex(what).substr(0, 12);
+    static std::set<std::string> configured;  // once per run
     SharedBuild shared{dir / "src", dir / "build"};
-    std::string key = o.work_root.string() + "\n" + what;
-    if (configured.count(key)) return shared;
+    if (configured.count(dir.string())) return shared;
     WorkFolderLock folder_lock(dir.string() + ".lock", "configuring the shared build folder");
     for (const std::string& lab : labs)
         for (const std::string& file : lab_manifest(o, lab).student_files)
             write_text_if_changed(shared.src / lab / file, read_file(o.labs_root / lab / file));
-    GradeOptions in_tree = o;
-    in_tree.repo = tree;
-    in_tree.labs_root = tree / "labs";
-    forget_other_source(shared.build, tree);
+    const GradeOptions in_tree = in_tree_options(o, tree.dir);
+    forget_other_source(shared.build, tree.dir);
     fs::create_directories(shared.build);
     std::vector<std::string> configure =
         configure_command(in_tree, shared.build, shared.src, false, labs, framework, given);
@@ -380,7 +417,7 @@ SharedBuild shared_build(const GradeOptions& o) {
     // Re-runs CMake where a lab's CMake files changed since that configure.
     ProcessResult regen = run_process({"ninja", "-C", shared.build.string(), "build.ninja"}, {}, 600);
     if (regen.exit_code != 0) throw InputError("configuring the submissions' build failed:\n" + tail(regen.output, 4000));
-    configured.insert(key);
+    configured.insert(dir.string());
     return shared;
 }
 
@@ -507,7 +544,7 @@ void build_labs(const GradeOptions& o, const std::vector<std::string>& buildable
     const fs::path bin_dir = build_dir / "bin";
     const fs::path framework = prebuilt_framework(o);
     const SharedBuild shared = shared_build(o);
-    const BuildInputs in{prebuilt_source_tree(o), framework.parent_path(), prebuilt_given(o), snapshot};
+    const BuildInputs in{prebuilt_source_tree(o).dir, framework.parent_path(), prebuilt_given(o), snapshot};
     fs::create_directories(build_dir);
     int built = 0;
     for (LabResult& lr : result.labs) {
@@ -597,7 +634,7 @@ fs::path build_sanitized_lab(const GradeOptions& o, const std::string& lab, cons
     fs::create_directories(build_dir);
     // The same allowlist as the submission's own build (BuildInputs).
     const fs::path framework = prebuilt_framework(o);
-    const BuildInputs in{prebuilt_source_tree(o), framework.parent_path(), prebuilt_given(o), snapshot};
+    const BuildInputs in{prebuilt_source_tree(o).dir, framework.parent_path(), prebuilt_given(o), snapshot};
     GradeOptions in_tree = o;
     in_tree.repo = in.tree;
     in_tree.labs_root = in.tree / "labs";

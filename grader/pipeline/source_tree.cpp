@@ -3,7 +3,9 @@
 #include <gfx/files.h>
 
 #include <set>
+#include <utility>
 
+#include "pipeline/hash.h"
 #include "report/files.h"
 
 namespace gfx::grade {
@@ -28,23 +30,13 @@ std::vector<fs::path> regular_files(const fs::path& dir) {
     return out;
 }
 
-struct TreeWriter {
-    fs::path dest;
-    std::set<fs::path> written;
+struct TreeReader {
+    SourceTree tree;
 
-    void put(const fs::path& rel, const std::string& content) {
-        write_text_if_changed(dest / rel, content);
-        written.insert(rel);
-    }
-    void copy(const fs::path& from, const fs::path& rel) { put(rel, read_file(from)); }
+    void copy(const fs::path& from, const fs::path& rel) { tree[rel] = read_file(from); }
     void copy_folder(const fs::path& from, const fs::path& rel, const fs::path& except = {}) {
         for (const fs::path& file : regular_files(from))
             if (except.empty() || *file.begin() != except) copy(from / file, rel / file);
-    }
-    // What an earlier tree held and this one does not.
-    void remove_the_rest() {
-        for (const fs::path& file : regular_files(dest))
-            if (!written.count(file)) fs::remove(dest / file);
     }
 };
 
@@ -57,20 +49,40 @@ bool is_given_build_file(const fs::path& rel) {
            code.count(rel.extension().string()) > 0;
 }
 
-void write_source_tree(const fs::path& repo, const fs::path& labs_root, const std::vector<std::string>& labs,
-                       const fs::path& dest) {
-    TreeWriter tree{dest, {}};
-    tree.copy(repo / "CMakeLists.txt", "CMakeLists.txt");
-    tree.copy_folder(repo / "cmake", "cmake");
-    tree.copy_folder(repo / "framework", "framework");
-    tree.copy_folder(repo / "assets", "assets", "reference");
+SourceTree read_source_tree(const fs::path& repo, const fs::path& labs_root, const std::vector<std::string>& labs) {
+    TreeReader reader;
+    reader.copy(repo / "CMakeLists.txt", "CMakeLists.txt");
+    reader.copy_folder(repo / "cmake", "cmake");
+    reader.copy_folder(repo / "framework", "framework");
+    reader.copy_folder(repo / "assets", "assets", "reference");
     for (const std::string& lab : labs) {
         for (const fs::path& file : regular_files(labs_root / lab)) {
             if (!is_given_build_file(file)) continue;
-            tree.copy(labs_root / lab / file, fs::path("labs") / lab / file);
+            reader.copy(labs_root / lab / file, fs::path("labs") / lab / file);
         }
     }
-    tree.remove_the_rest();
+    return std::move(reader.tree);
+}
+
+std::string source_tree_key(const SourceTree& tree) {
+    // Each path and content with its length: no two trees hash alike by
+    // moving bytes from one file into the next.
+    std::string text;
+    for (const auto& [rel, content] : tree)
+        text += rel.generic_string() + "\n" + std::to_string(content.size()) + "\n" + content;
+    return sha256_hex(text);
+}
+
+void write_source_tree(const SourceTree& tree, const fs::path& dest) {
+    for (const auto& [rel, content] : tree) write_text_if_changed(dest / rel, content);
+    // What an earlier tree held and this one does not.
+    for (const fs::path& file : regular_files(dest))
+        if (!tree.count(file)) fs::remove(dest / file);
+}
+
+void write_source_tree(const fs::path& repo, const fs::path& labs_root, const std::vector<std::string>& labs,
+                       const fs::path& dest) {
+    write_source_tree(read_source_tree(repo, labs_root, labs), dest);
 }
 
 }  // namespace gfx::grade

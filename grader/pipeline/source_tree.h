@@ -11,15 +11,29 @@
 // Nothing else: no solutions, golden images, README pictures, build or report
 // folders, other submissions or hidden manifests.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
 namespace gfx::grade {
 
-// Writes that tree into `dest` for the labs `labs` of `labs_root` (folders
-// laid out like labs/), from the repository `repo`. A file that already holds
-// its content keeps its time stamp (an incremental build rebuilds nothing);
-// files of an earlier tree that this one lacks are removed.
+// The tree's files, each path in the tree with its content.
+using SourceTree = std::map<std::filesystem::path, std::string>;
+
+// That tree for the labs `labs` of `labs_root` (folders laid out like labs/),
+// from the repository `repo`, read into memory.
+SourceTree read_source_tree(const std::filesystem::path& repo, const std::filesystem::path& labs_root,
+                            const std::vector<std::string>& labs);
+
+// A hash of the tree's paths and contents, and of nothing else: two copies of
+// the same labs (a release, a second checkout) have the same key wherever
+// they lie, so the grader builds their given code once (grade.cpp).
+std::string source_tree_key(const SourceTree& tree);
+
+// Writes `tree` into `dest`. A file that already holds its content keeps its
+// time stamp (an incremental build rebuilds nothing); files of an earlier tree
+// that this one lacks are removed.
+void write_source_tree(const SourceTree& tree, const std::filesystem::path& dest);
 void write_source_tree(const std::filesystem::path& repo, const std::filesystem::path& labs_root,
                        const std::vector<std::string>& labs, const std::filesystem::path& dest);
 
