@@ -1,7 +1,8 @@
 # gfx-grade's subcommands (a library, so that tests and bench/diff call them)
 # and main(), which parses the flags.
 add_library(gfx_grader_cli STATIC batch_command.cpp bless_command.cpp check_lab_command.cpp diff_command.cpp doctor_command.cpp
-                                  grade_command.cpp gradescope_command.cpp merge_command.cpp release_command.cpp)
+                                  grade_command.cpp gradescope_command.cpp merge_command.cpp release_command.cpp
+                                  tolerance.cpp tolerance_command.cpp)
 target_include_directories(gfx_grader_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(gfx_grader_cli
     PUBLIC gfx::framework gfx_grader_pipeline gfx_metrics gfx_grader_report

@@ -30,8 +30,18 @@ int batch_command(const CommonOptions& options, const std::string& dir, const st
                   const std::string& shard);
 int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir);
 int release_command(const CommonOptions& options, const std::string& dest, bool force);
+// gfx-grade tolerance LAB (tolerance_command.cpp).
+struct ToleranceOptions {
+    std::string lab;
+    std::vector<std::string> compilers{"g++", "clang++"};  // each built at -O0 and -O2
+    double margin = 2;         // proposed bound = the worst over the variants x margin, rounded up
+    bool write = false;        // print a lab.toml/hidden.toml patch of the flagged cases
+    bool whole_build = false;  // compile the framework with each variant too
+};
+
 int gradescope_command(const CommonOptions& options, const std::string& out_zip);
 int check_lab_command(const CommonOptions& options, const CheckLabOptions& check);
+int tolerance_command(const CommonOptions& options, const ToleranceOptions& tolerance);
 // What the sandbox enforces here; 0 where it isolates, exit_status::grader_fault where not.
 int doctor_command();
 

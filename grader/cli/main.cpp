@@ -8,6 +8,7 @@
 //   gfx-grade release DEST
 //   gfx-grade gradescope OUT.zip
 //   gfx-grade check-lab LAB [--solution-binary B] [--student-binary B] [--max-side N]
+//   gfx-grade tolerance LAB [--compilers g++,clang++] [--margin M] [--write] [--whole-build]
 //   gfx-grade doctor
 //
 // Exit codes (exit_status in report/result.h, and `gfx-grade --help`): 0
@@ -42,10 +43,11 @@ struct Flags {
     bool release_force = false;
     std::string gradescope_zip;
     g::CheckLabOptions check_lab;
+    g::ToleranceOptions tolerance;
 };
 
 struct Subcommands {
-    CLI::App *grade, *diff, *bless, *batch, *merge, *release, *gradescope, *check_lab, *doctor;
+    CLI::App *grade, *diff, *bless, *batch, *merge, *release, *gradescope, *check_lab, *tolerance, *doctor;
 };
 
 void add_common(CLI::App* sub, g::CommonOptions& common) {
@@ -120,6 +122,17 @@ Subcommands declare(CLI::App& app, Flags& f) {
     s.check_lab->add_option("--max-side", f.check_lab.max_side, "Render each case at most N pixels a side");
     add_common(s.check_lab, f.common);
 
+    s.tolerance = app.add_subcommand("tolerance", "Measure the spread of a lab's solution across compilers, -O0/-O2 and "
+                                                  "threads, and propose each case's bounds");
+    s.tolerance->add_option("lab", f.tolerance.lab, "The lab")->required();
+    s.tolerance->add_option("--compilers", f.tolerance.compilers, "C++ compilers, each built at -O0 and -O2")
+        ->delimiter(',');
+    s.tolerance->add_option("--margin", f.tolerance.margin, "Proposed bound = the worst over the variants x this");
+    s.tolerance->add_flag("--write", f.tolerance.write, "Print a lab.toml/hidden.toml patch of the flagged cases");
+    s.tolerance->add_flag("--whole-build", f.tolerance.whole_build,
+                          "Compile the framework with each variant too (as a student's own machine does)");
+    add_common(s.tolerance, f.common);
+
     s.doctor = app.add_subcommand("doctor", "Say what the sandbox enforces on this machine");
     return s;
 }
@@ -138,6 +151,7 @@ int dispatch(const Subcommands& s, Flags& f) {
     if (*s.release) return g::release_command(common, f.release_dest, f.release_force);
     if (*s.gradescope) return g::gradescope_command(common, f.gradescope_zip);
     if (*s.check_lab) return g::check_lab_command(common, f.check_lab);
+    if (*s.tolerance) return g::tolerance_command(common, f.tolerance);
     return gfx::exit_code::bad_input;
 }
 
