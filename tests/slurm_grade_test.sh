@@ -70,12 +70,16 @@ report() {  # folder submission verdict seconds
         "$2" "2026-01-0$4" "$4" "$4" "$3" "$4" >"$1/$2/report.json"
     printf '<testsuites time="%s"><testsuite name="s" timestamp="2026-01-0%sT00:00:00"/></testsuites>\n' "$4" "$4" >"$1/$2/junit.xml"
     echo "<p>graded in $4 s</p>" >"$1/$2/report.html"
+    printf '{"execution_time": %s, "tests": [{"output": "c: %s\\ntime: student 0.%s s, solution 0.1 s (%s.00x)"}]}\n' \
+        "$4" "$3" "$4" "$4" >"$1/$2/results.json"
 }
 csv "$T/c/one" alice && report "$T/c/one" alice passed 1
 csv "$T/c/sharded" alice && report "$T/c/sharded" alice passed 2
 expect_rc 0 "compare-classes, timings apart" "$SRC/tools/compare-classes" "$T/c/one" "$T/c/sharded"
 grep -q "ignored student_seconds: .*differed in 1 place" "$T/out" || fail "compare-classes does not say which ignored field differed"
+grep -q "ignored time line: .*differed in 1 place" "$T/out" || fail "compare-classes does not set a case text's timing line aside"
 csv "$T/c/wrong" alice && report "$T/c/wrong" alice wrong 1
 expect_rc 1 "compare-classes, a verdict changed" "$SRC/tools/compare-classes" "$T/c/one" "$T/c/wrong"
 grep -q "DIFFERS alice/report.json.labs\[0\].cases\[0\].verdict" "$T/out" || fail "compare-classes does not name the verdict that differs"
+grep -q "DIFFERS alice/results.json.tests\[0\].output" "$T/out" || fail "compare-classes does not see a case text that differs beyond its timing"
 echo "slurm-grade: dry run, job script, bad input, check-merge and compare-classes behave"
