@@ -64,13 +64,15 @@ fi
 
 if [[ ${GFX_TEST_STAGE:-} == asan-build ]]; then  # the background build below
     asan_build
+    echo "tools/test.sh: sanitizer build (preset asan-ci) done after $SECONDS s, at nice 19 beside ctest"
     legs_build  # the portability legs, after it at the same low priority
+    echo "tools/test.sh: sanitizer and legs builds done after $SECONDS s"
     exit
 fi
 
 # Where the time goes, one line per stage at the end (and as each ends), so
 # that CI's log says what to shorten; ctest's per-test times go to
-# build/ci/ctest-junit.xml.
+# build/ci/ctest-junit.xml, and its ten slowest tests to the log.
 stage_times=() stage_start=$SECONDS
 stage_done() {
     stage_times+=("$(printf '%-34s %5d s' "$1" $((SECONDS - stage_start)))")
@@ -112,6 +114,7 @@ trap stop_asan_build EXIT
 
 ctest --preset ci -j "$jobs" --output-junit ctest-junit.xml
 stage_done "ctest (preset ci)"
+tools/slowest_tests.py build/ci/ctest-junit.xml 10 || true  # where ctest's time went
 rc=0
 wait "$asan_pid" || rc=$?
 cat "$asan_log"
