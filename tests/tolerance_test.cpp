@@ -62,7 +62,7 @@ TEST_CASE("a proposal is rounded up: whole steps for png, 1, 2 or 5 x 10^k for f
 
 TEST_CASE(
     "a tolerance under a variant's need is tight, one far over the proposal loose, else it fits") {
-    const tol::Settings s{2, 4};
+    const tol::Settings s{2};  // loose: over 10 x the proposal
     const tol::Observation self = seen("the reference itself", 0);
     const std::vector<tol::Observation> obs{seen("g++ -O2, 1 thread", 0),
                                             seen("clang++ -O0, 2 threads", 1)};
@@ -74,17 +74,23 @@ TEST_CASE(
     CHECK(tight.tight());
     // The control: the same spread under a tolerance that holds it.
     CHECK_FALSE(tol::propose(case_of("lab.a.b", "png", 1), obs, self, s, 1).flagged());
-    CHECK_FALSE(tol::propose(case_of("lab.a.b", "png", 8), obs, self, s, 1).tight());
-    CHECK(tol::propose(case_of("lab.a.b", "png", 9), obs, self, s, 1).bounds[0].flag ==
+    CHECK_FALSE(tol::propose(case_of("lab.a.b", "png", 20), obs, self, s, 1).flagged());
+    CHECK(tol::propose(case_of("lab.a.b", "png", 21), obs, self, s, 1).bounds[0].flag ==
           tol::Flag::loose);
     // Where every variant is exact, one step is the rule for png, not loose.
     const std::vector<tol::Observation> exact{seen("g++ -O0, 1 thread", 0)};
     CHECK_FALSE(tol::propose(case_of("lab.a.b", "png", 1), exact, self, s, 1).flagged());
-    // A float case: 1.2e-7 x 2 -> 5e-7 (2.4e-7 rounds up to 5e-7).
+    // A float case: 1.2e-7 x 2 rounds up to 5e-7, under the floor of a few
+    // float roundings of the reference (`unit`, 1e-6 here); 3e-6 x 2 -> 1e-5.
     const std::vector<tol::Observation> ulp{seen("g++ -O0, 1 thread", 1.2e-7)};
     const tol::CaseProposal f = tol::propose(case_of("lab.a.f", "pfm", 0), ulp, self, s, 1e-6);
     CHECK(f.bounds[0].flag == tol::Flag::tight);
-    CHECK(f.bounds[0].proposed == Approx(5e-7));
+    CHECK(f.bounds[0].proposed == Approx(1e-6));
+    const std::vector<tol::Observation> alt{seen("alt g++ -O2, 1 thread", 3e-6)};
+    CHECK(tol::propose(case_of("lab.a.f", "pfm", 0), alt, self, s, 1e-6).bounds[0].proposed ==
+          Approx(1e-5));
+    // A float bound at 10 x the floor is not loose where every run is exact.
+    CHECK_FALSE(tol::propose(case_of("lab.a.f", "pfm", 1e-5), exact, self, s, 1e-6).flagged());
 }
 
 TEST_CASE("the proposal never goes under what the reference needs against itself") {

@@ -16,7 +16,7 @@ BUILD_PACKAGES=(
 TEST_PACKAGES=(
     xvfb xauth python3-numpy python3-skimage python3-pil chromium
     imagemagick openimageio-tools x11-apps x11-utils libxml2-utils
-    clang  # the clang CI leg (CMakePresets.json, tools/test.sh)
+    clang  # the clang CI leg (CMakePresets.json, tools/test.sh); gfx-grade tolerance's clang++ variants
     yamllint python3-yaml  # the students' workflow (tests/workflow.cmake)
 )
 

@@ -66,10 +66,11 @@ Bound tolerance_bound(const CaseSpec& spec, const std::vector<Observation>& obs,
     const Observation& w = worst_by(
         obs, [](const Observation& a, const Observation& b) { return a.needed < b.needed; });
     Bound b{"tolerance", spec.tolerance.tolerance, w.needed, 0, w.variant, Flag::fits};
-    b.proposed = std::max(round_up(w.needed * s.margin, steps), round_up(self.needed, steps));
+    b.proposed = std::max({round_up(w.needed * s.margin, steps), round_up(self.needed, steps),
+                           steps ? 0.0 : round_up(unit, false)});
     if (b.current < b.worst)
         b.flag = Flag::tight;
-    else if (b.current > s.loose_factor * std::max(b.proposed, unit))
+    else if (b.current > s.loose_factor * std::max(b.proposed, unit) * (1 + 1e-9))
         b.flag = Flag::loose;
     return b;
 }
@@ -198,9 +199,11 @@ bool edit_for(const std::vector<std::string>& lines, const std::string& name, co
     while (end < lines.size() && !is_table_header(lines[end])) ++end;
     std::size_t begin = n;
     while (begin > 0 && !is_table_header(lines[begin])) --begin;
+    const std::string why =
+        b.worst > 0 ? fmt::format("worst {:.3g} ({}) x {:g}", b.worst, b.worst_variant, s.margin)
+                    : std::string("every run matched the reference exactly");
     const std::string text =
-        fmt::format("{} = {}  # gfx-grade tolerance: worst {:.3g} ({}) x {:g}", b.key,
-                    toml_number(b.proposed), b.worst, b.worst_variant, s.margin);
+        fmt::format("{} = {}  # gfx-grade tolerance: {}", b.key, toml_number(b.proposed), why);
     const std::regex key_line("^\\s*" + b.key + "\\s*=");
     for (std::size_t i = begin; i < end; ++i)
         if (std::regex_search(lines[i], key_line)) {

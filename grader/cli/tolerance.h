@@ -11,9 +11,11 @@
 // allowed one: the (k+1)-th largest pixel error, k = floor(share x pixels).
 // A case's proposed tolerance is the worst need over the variants times a
 // stated margin, rounded up (whole 8-bit steps for png; 1, 2 or 5 x 10^k for
-// the float formats), and never below what the reference needs against
-// itself. The further gates (hard_max, min_psnr, min_ssim, max_flip_mean) get
-// a line where a variant breaks one, or where the case sets one.
+// the float formats), never below what the reference needs against itself,
+// and for the float formats never below a few float roundings of the
+// reference (`unit`): runs that all agree to the bit say little about a
+// student who orders the formula another way. The further gates (hard_max, min_psnr, min_ssim,
+// max_flip_mean) get a line where a variant breaks one, or where the case sets one.
 #include <gfx/manifest.h>
 
 #include <cstddef>
@@ -64,13 +66,14 @@ struct CaseProposal {
 };
 
 struct Settings {
-    double margin = 2;        // proposed = worst x margin, rounded up
-    double loose_factor = 4;  // loose: current > loose_factor x max(proposed, unit)
+    double margin = 2;         // proposed = worst x margin, rounded up
+    double loose_factor = 10;  // loose: current > loose_factor x max(proposed, unit)
 };
 
 // The bounds of `spec` from its variants' observations and the reference
 // against itself (`self`). `unit`: the smallest tolerance worth telling
-// apart from 0 for "loose" (1 step for png; the caller's for float images).
+// apart from 0 for "loose" (1 step for png; the caller's for float images,
+// where it is also the proposal's floor).
 CaseProposal propose(const CaseSpec& spec, const std::vector<Observation>& observed,
                      const Observation& self, const Settings& settings, double unit);
 

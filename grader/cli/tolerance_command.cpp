@@ -143,7 +143,7 @@ std::vector<Variant> variants_to_build(const GradeOptions& o, const ToleranceOpt
         if (found.empty())
             throw InputError(fmt::format(
                 "tolerance: the compiler {} is not installed here (Debian: apt-get install {}, "
-                "which tools/setup.sh lists); or leave it out: --compilers g++",
+                "or tools/setup.sh --test); or leave it out: --compilers g++",
                 cxx, cxx.find("clang") != std::string::npos ? "clang" : "g++"));
         const std::string name = fs::path(cxx).filename().string();
         for (const char* opt : {"O0", "O2"})
@@ -345,8 +345,8 @@ int report(const GradeOptions& o, const LabManifest& m, const ToleranceOptions& 
                       : "framework: the grader's own build in every variant, as in grading\n");
     std::cout << fmt::format(
         "proposed: the worst over the runs x {:g}, rounded up (png: whole 8-bit steps; float: "
-        "1, 2 or 5 x 10^k); loose: over 4 x max(proposed, 1 step; float: 1e-6 x the reference's "
-        "peak)\n",
+        "1, 2 or 5 x 10^k, at least 1e-6 x the reference's peak); loose: over 10 x the proposal "
+        "(png: or 10 steps)\n",
         t.margin);
     bool failed = false;
     for (const Variant& v : variants)
@@ -367,7 +367,7 @@ int report(const GradeOptions& o, const LabManifest& m, const ToleranceOptions& 
         "(builds {:.0f} s, renders and comparisons {:.0f} s); the images: {}\n",
         t.lab, tight, loose, problems, cases.size(), time.total_seconds, time.build_seconds,
         time.total_seconds - time.build_seconds, time.renders.string());
-    if (t.write) print_patch(m, o, cases, tol::Settings{t.margin, 4});
+    if (t.write) print_patch(m, o, cases, tol::Settings{t.margin});
     return failed || tight > 0 || problems > 0 ? 1 : 0;
 }
 
@@ -412,7 +412,7 @@ int tolerance_command(const CommonOptions& c, const ToleranceOptions& t) {
     for (const Run& run : runs) fs::create_directories(run.dir);
     fs::create_directories(renders / "reference");
     std::vector<tol::CaseProposal> proposals(cases.size());
-    const tol::Settings settings{t.margin, 4};
+    const tol::Settings settings{t.margin};
     parallel_for(cases.size(), std::max(1, o.jobs), [&](std::size_t i) {
         proposals[i] = measure_case(
             cases[i], render_case(o, t.lab, cases[i], runs, renders, grader_binary), settings);
