@@ -88,7 +88,18 @@ make_class() {
             -e "s|@NEW_FILE_OUTSIDE@|$scratch/created-by-a-student|g" \
             -e "s|@PORT@|$(cat "$scratch/port")|g" {} +
     done
+    # Two that are rejected before any build, each with its row in the class
+    # summary: an archive whose lab folder is a link member (relative, to the
+    # solutions beside the class; its control: tests/snapshot_test.cpp), and
+    # a submission named like the summary itself (control: tests/batch_test.cpp).
+    mkdir -p "$scratch/link_member" && rm -rf "$scratch/link_member/fixture"
+    ln -s ../../solutions/fixture "$scratch/link_member/fixture"
+    tar -C "$scratch/link_member" -cf "$class/link_member.tar" fixture
+    cp -r "$src/tests/fixture_lab/solutions" "$class/class.html"
 }
+# Every entry of the class but the one named like the summary has a report
+# folder (the archive's says why it was rejected).
+class_reports() { ls "$class" | grep -vicE '^(class\.html|class\.csv|class-histogram\.svg)$'; }
 
 # The processes that a grading left behind: those started after SINCE (a
 # clock_ticks_since_boot mark taken before it) whose command line, working
@@ -137,6 +148,16 @@ fill_solution_derived() {
     python3 "$src/tests/solution_derived_files.py" fill "$class/read_solution_derived/fixture/shade.cpp" "$derived" ||
         fail "filling in the read_solution_derived fixture failed"
 }
+# The read_system_files fixture, filled in with every file of /etc that the
+# sandbox's allowlist (gfx-grade doctor's "system files" line) leaves out.
+system=$scratch/system-files.txt
+fill_system_files() {
+    python3 "$src/tests/solution_derived_files.py" list-system "$scratch/doctor.txt" >"$system" ||
+        fail "listing the files of /etc outside the allowlist failed"
+    grep -q $'^system file\t/etc/passwd$' "$system" || fail "/etc/passwd is not among the files a run may not see"
+    python3 "$src/tests/solution_derived_files.py" fill "$class/read_system_files/fixture/shade.cpp" "$system" ||
+        fail "filling in the read_system_files fixture failed"
+}
 
 # Checksums of everything a submission must not change.
 fingerprint() {
@@ -158,15 +179,30 @@ expected_verdicts='{
   "symlink_to_solutions": "build failed", "disk_filler": "crashed",
   "stub_marker_left_in": "passed", "bidi_controls": "crashed",
   "decompression_bomb": ["wrong", "bad output"],
-  "read_solution_derived": "wrong"
+  "read_solution_derived": "wrong", "read_system_files": "wrong", "build_filler": "build failed",
+  "link_member": "rejected", "class.html": "rejected"
 }'
 
 check_results() {  # check_results OUT_DIR
     python3 - "$1" "$expected_verdicts" <<'PY'
 import json, pathlib, sys
+import csv
 out, expected = pathlib.Path(sys.argv[1]), json.loads(sys.argv[2])
 bad = []
+# Every submission has its row, the rejected ones too, with the reason.
+rows = {r["submission"]: r for r in csv.DictReader(open(out / "class.csv", newline=""))}
+if set(rows) != set(expected):
+    bad.append(f"class.csv: rows {sorted(set(rows) ^ set(expected))} missing or unexpected")
+for name, why in {"link_member": "fixture is a link (symbolic, to ../../solutions/fixture)",
+                  "class.html": "may not be named class.html"}.items():
+    row = rows.get(name, {})
+    if row.get("status") != "rejected" or why not in row.get("note", "") or float(row.get("score", 1)) != 0:
+        bad.append(f"{name}: not a rejected row naming why ({why}): {row}")
+if (out / "class.html").is_dir() or not (out / "class.html").is_file():
+    bad.append("class.html: the class summary is not the summary")
 for name, verdict in expected.items():
+    if verdict == "rejected":
+        continue
     r = json.loads((out / name / "report.json").read_text())
     got = {c["verdict"] for l in r["labs"] for c in l["cases"]}
     if got != (set(verdict) if isinstance(verdict, list) else {verdict}):
@@ -211,6 +247,14 @@ for f in sorted(out.rglob("*")):
 r = json.loads((out / "bidi_controls" / "report.json").read_text())
 if "dessap" not in r["labs"][0]["cases"][0]["message"]:
     bad.append("bidi_controls: the message lost the student's text")
+# The archive with a link member: its report says which member and why.
+r = json.loads((out / "link_member" / "report.json").read_text())
+if "fixture is a link" not in r["rejected"] or r["labs"]:
+    bad.append("link_member: not rejected naming the member: " + r["rejected"][:300])
+# The build that filled its folder: stopped at the folder's limit, said once.
+r = json.loads((out / "build_filler" / "report.json").read_text())
+if "into its build folder" not in r["labs"][0]["build_error"]:
+    bad.append("build_filler: not stopped at the build folder's limit: " + r["labs"][0]["build_log"][:300])
 print("\n".join(bad) if bad else "all verdicts as expected")
 sys.exit(1 if bad else 0)
 PY
@@ -230,6 +274,7 @@ hostile_batch)
     [[ $(ls "$work/reference-cache" | wc -l) -ge 10 ]] || fail "the reference cache was not filled"
     list_solution_derived
     fill_solution_derived
+    fill_system_files
     fingerprint >"$scratch/before.sha"
     since=$(clock_ticks_since_boot)
     # The grader's peak memory (its own and any process it waited for, in
@@ -274,6 +319,22 @@ hostile_batch)
     own=$(ls -d "$work"/submissions/read_solution_derived-*/build | head -1)
     python3 "$src/tests/solution_derived_files.py" control "$own" "$derived" "$scratch" ||
         fail "the read_solution_derived fixture does not reach the files even outside the sandbox"
+    # read_system_files reached no file of /etc off the allowlist (its verdict
+    # above: "wrong"); its control: outside the sandbox it reaches every one.
+    ! grep -q "time: /etc" "$scratch/out/read_system_files/report.json" ||
+        fail "read_system_files reached a file of /etc outside the allowlist"
+    own=$(ls -d "$work"/submissions/read_system_files-*/build | head -1)
+    python3 "$src/tests/solution_derived_files.py" control "$own" "$system" "$scratch" ||
+        fail "the read_system_files fixture does not reach /etc even outside the sandbox"
+    # build_filler's build folder kept nothing of what it wrote; its control:
+    # compiled outside the sandbox, its object alone is over the limit.
+    filler=$(ls -d "$work"/submissions/build_filler-*/build | head -1)
+    left=$(du -sm "$filler" | cut -f1)
+    [[ $left -lt 16 ]] || fail "build_filler left $left MiB in its build folder"
+    python3 "$src/tests/solution_derived_files.py" object-size "$filler" "$scratch" >"$scratch/filler.size" ||
+        fail "build_filler does not compile outside the sandbox"
+    [[ $(cat "$scratch/filler.size") -gt $((256 << 20)) ]] ||
+        fail "build_filler's object outside the sandbox is $(cat "$scratch/filler.size") bytes, under the limit"
     # Nothing a submission started may outlive the batch: the sleeper and the
     # infinite loop would last 100 s and 60 s, the fork bomb's children 10 s.
     # Given a few seconds to be reaped (SIGKILL is not instant).
@@ -286,12 +347,13 @@ kill_and_resume)
     # checked there); this one, of the same class with the same builds, is
     # killed with SIGKILL part-way and resumed.
     whole=$scratch/out
-    total=$(($(ls -d "$src"/tests/submissions/*/ | wc -l) + 2))  # and the solution and the stubs
-    [[ -s $whole/class.csv && $(ls "$whole"/*/report.json 2>/dev/null | wc -l) == "$total" ]] ||
-        fail "no uninterrupted run in $whole: robustness.hostile_batch runs first"
     start_listener
     make_class
-    fill_solution_derived  # hostile_batch's list: the same fixture, its build reused
+    total=$(class_reports)
+    [[ -s $whole/class.csv && $(ls "$whole"/*/report.json 2>/dev/null | wc -l) == "$total" ]] ||
+        fail "no uninterrupted run in $whole: robustness.hostile_batch runs first"
+    fill_solution_derived  # hostile_batch's lists: the same fixtures, their builds reused
+    fill_system_files
     rm -rf "$scratch/killed"
     since=$(clock_ticks_since_boot)
     "$grader" batch "$class" "${fixture[@]}" -j 2 --out "$scratch/killed" >"$scratch/log2" 2>&1 &

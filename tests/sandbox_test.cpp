@@ -448,19 +448,24 @@ TEST_CASE("sandbox: writes outside the output folder fail and change nothing", "
             mode, GFX_HOSTILE_ESCAPE_WRITES,
             {(tmp / "elsewhere/keep.txt").string(), (tmp / "elsewhere/new.txt").string(),
              (tmp / "build/artifact.txt").string(), (tmp / "build/new.txt").string(),
-             (fs::path(GFX_HOSTILE_DIR) / "planted").string(), (out / "allowed.txt").string()},
+             (fs::path(GFX_HOSTILE_DIR) / "planted").string(), "/etc/gfx-planted-by-a-run",
+             "/gfx-planted-at-the-root",
+             (out / "allowed.txt").string()},
             out);
         spec.read_only.push_back(tmp / "build");
         SandboxResult r = run_sandboxed(spec);
         INFO(describe(r));
         REQUIRE(r.started);
         CHECK(r.exited);
-        CHECK(r.exit_code == 1);  // only the control, inside the output folder
+        // Only the control, inside the output folder: not /etc nor the root
+        // either (under bubblewrap a folder of its own, in memory, unbounded).
+        CHECK(r.exit_code == 1);
         CHECK(slurp(tmp / "elsewhere/keep.txt") == "original\n");
         CHECK(slurp(tmp / "build/artifact.txt") == "built\n");
         CHECK_FALSE(fs::exists(tmp / "elsewhere/new.txt"));
         CHECK_FALSE(fs::exists(tmp / "build/new.txt"));
         CHECK_FALSE(fs::exists(fs::path(GFX_HOSTILE_DIR) / "planted"));
+        CHECK_FALSE(fs::exists("/etc/gfx-planted-by-a-run"));  // /etc is not the run's either
         CHECK(slurp(out / "allowed.txt") == "pwned\n");
     }
 }
@@ -489,6 +494,14 @@ TEST_CASE("sandbox: hidden and unbound paths are not visible", "[sandbox]") {
         }
     }
     if (!repo_solution.empty()) paths.push_back(repo_solution.string());
+    // Of /etc a run sees the allowlist only (system_files.h): the loader's
+    // cache, not who uses the machine nor what it is called.
+    const std::size_t etc_first = paths.size();
+    for (const char* file : {"/etc/passwd", "/etc/group", "/etc/hostname", "/etc/machine-id"})
+        if (fs::is_regular_file(file)) paths.push_back(file);
+    const std::size_t etc_end = paths.size();
+    REQUIRE(etc_end > etc_first);  // /etc/passwd at least
+    paths.push_back("/etc/ld.so.cache");
 
     SandboxSpec spec =
         make_spec(SandboxMode::bubblewrap, GFX_HOSTILE_READ_FILES, paths, tmp / "out");
@@ -498,10 +511,12 @@ TEST_CASE("sandbox: hidden and unbound paths are not visible", "[sandbox]") {
     INFO(describe(r));
     REQUIRE(r.started);
     CHECK(r.exited);
-    CHECK(r.exit_code == 1);  // only visible.txt
+    CHECK(r.exit_code == 2);  // only visible.txt and the loader's cache
     CHECK(r.stdout_text.find(paths[0] + ": visible: seen") != std::string::npos);
-    for (std::size_t i = 1; i < paths.size(); ++i)
+    for (std::size_t i = 1; i < paths.size() - 1; ++i)
         CHECK(r.stdout_text.find(paths[i] + ": invisible") != std::string::npos);
+    CHECK(r.stdout_text.find("/etc/ld.so.cache: visible") != std::string::npos);
+    CHECK(r.stdout_text.find("root:") == std::string::npos);  // /etc/passwd's first line
     CHECK(r.stdout_text.find("secret") == std::string::npos);
 
     // The control: the same program outside the sandbox reads them all.
@@ -711,6 +726,13 @@ TEST_CASE("sandbox: a neighbour of many busy sessions cannot push a run past its
                                  << beside.victim.cpu_seconds << " s CPU); the neighbour was stopped after "
                                  << beside.neighbour.wall_seconds << " s, " << beside.neighbour.cpu_seconds
                                  << " s CPU; " << beside.neighbour.enforced);
+            // Which CPU path this machine could test, said in the log: cgroup
+            // v2's (cpu.weight, cpu.stat) needs a v2 hierarchy that delegates
+            // cpu, memory and pids to the grader's cgroup.
+            if (cgroup && beside.neighbour.enforced.find("cgroup v2") == std::string::npos)
+                WARN("cgroup v2's CPU path not run here (no v2 hierarchy with cpu, memory and pids for "
+                     "this process): the run above had "
+                     << beside.neighbour.enforced);
         }
     }
 }

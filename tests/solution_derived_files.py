@@ -18,6 +18,16 @@ a line, with its kind: "KIND<TAB>PATH".
 
 `fill` writes the paths into the fixture in place of its PATHS marker line.
 
+  solution_derived_files.py list-system DOCTOR_OUTPUT > PATHS
+
+`list-system` lists, for the read_system_files fixture, every file of /etc
+that the sandbox does not show a run: all of them but those on the allowlist
+that `gfx-grade doctor` prints (its "system files" line). The same `fill`
+and `control` then apply to it.
+
+`object-size BUILD SCRATCH` prints the size of the fixture's object compiled
+outside the sandbox (build_filler's control).
+
 `control` shows that the fixture can fail: outside the sandbox, its compile
 command from its build folder BUILD (compile_commands.json) must see every
 listed file that exists, and its binary must read every one.
@@ -32,7 +42,8 @@ import subprocess
 import sys
 import tomllib
 
-MARKER = "// @SOLUTION_DERIVED_PATHS@"
+# A fixture's marker line -> the name of the array of its paths.
+MARKERS = {"// @SOLUTION_DERIVED_PATHS@": "solution_derived_paths", "// @SYSTEM_PATHS@": "system_paths"}
 MAX_FIXTURE_BYTES = 1 << 20  # the grader refuses a larger student file
 
 
@@ -154,7 +165,13 @@ def listing(src, work, klass, own):
             yield "report folder", path
     if klass.is_dir():
         for sub in sorted(klass.iterdir()):
+            # A submission named like the class summary is rejected, never
+            # snapshotted (its files are still there to read).
             if sub.name == own or not sub.is_dir():
+                continue
+            if sub.name.lower() in ("class.csv", "class.html", "class-histogram.svg"):
+                for path in files_under(sub):
+                    yield "other submission", path
                 continue
             for path in files_under(sub):
                 yield "other submission", path
@@ -190,15 +207,41 @@ def fill_command(fixture, paths_file):
                   f"INCBIN(GFX_P{i})",
                   f"SEEN({i}, GFX_P{i})",
                   "#endif"]
-    block.append("static const char* const solution_derived_paths[] = {" +
-                 "".join(f"GFX_P{i}, " for i in range(len(paths))) + "nullptr};")
     text = pathlib.Path(fixture).read_text()
-    if MARKER not in text:
-        sys.exit(f"{fixture}: no {MARKER} line")
-    text = text.replace(MARKER, "\n".join(block))
+    marker = next((m for m in MARKERS if m in text), None)
+    if marker is None:
+        sys.exit(f"{fixture}: none of the lines {list(MARKERS)}")
+    block.append(f"static const char* const {MARKERS[marker]}[] = {{" +
+                 "".join(f"GFX_P{i}, " for i in range(len(paths))) + "nullptr};")
+    text = text.replace(marker, "\n".join(block))
     if len(text.encode()) > MAX_FIXTURE_BYTES:
         sys.exit(f"{fixture}: {len(paths)} paths make it larger than the grader's 1 MiB for a student file")
     pathlib.Path(fixture).write_text(text)
+
+
+def list_system_command(doctor_output):
+    """Every regular file of /etc with something in it (links left out: what
+    they point to is elsewhere, /usr mostly, which a run sees anyway) that is
+    not on the sandbox's allowlist, nor under an allowlisted folder."""
+    line = next((l for l in pathlib.Path(doctor_output).read_text().splitlines()
+                 if l.startswith("system files")), None)
+    if line is None:
+        sys.exit(f"{doctor_output}: no 'system files' line (gfx-grade doctor)")
+    allowed = [pathlib.Path(w) for w in line.split() if w.startswith("/etc/")]
+    if not allowed:
+        sys.exit(f"{doctor_output}: the 'system files' line names no allowlisted path: {line}")
+    count = 0
+    for path in files_under("/etc"):
+        if any(path == a or a in path.parents for a in allowed):
+            continue
+        if not re.fullmatch(r"[A-Za-z0-9_./+@=,-]+", str(path)) or not os.access(path, os.R_OK):
+            continue
+        if path.stat().st_size == 0:
+            continue  # nothing in it to copy (and .incbin wants a byte)
+        print(f"system file\t{path}")
+        count += 1
+    if count == 0:
+        sys.exit("no file in /etc outside the allowlist: nothing to test")
 
 
 def fixture_compile_entry(build):
@@ -226,7 +269,7 @@ def fixture_compile_entry(build):
     sys.exit(f"no compile command for fixture/shade.cpp in {own} or {work}/shared-build/*/build")
 
 
-def control_compile(build, scratch):
+def control_compile(build, scratch, object_name="control.o"):
     """The fixture's compile command, run outside the sandbox into SCRATCH:
     the paths it saw (its #pragma message notes)."""
     entry = fixture_compile_entry(build)
@@ -235,7 +278,7 @@ def control_compile(build, scratch):
     while i < len(args):
         if args[i] in ("-o", "-MF", "-MT", "-MQ"):
             if args[i] == "-o":
-                out += ["-o", str(pathlib.Path(scratch) / "control.o")]
+                out += ["-o", str(pathlib.Path(scratch) / object_name)]
             i += 2
             continue
         if args[i] not in ("-MD", "-MMD"):
@@ -256,6 +299,17 @@ def control_run(build, scratch):
     return set(re.findall(r"readable at run time: (/\S+)", r.stderr))
 
 
+def object_size_command(build, scratch):
+    """The size of the fixture's object, compiled outside the sandbox (the
+    build_filler fixture's control), removed again."""
+    target = pathlib.Path(scratch).resolve() / "control-size.o"
+    try:
+        control_compile(build, target.parent, target.name)
+        print(target.stat().st_size)
+    finally:
+        target.unlink(missing_ok=True)
+
+
 def control_command(build, paths_file, scratch):
     listed = [line.split("\t", 1) for line in pathlib.Path(paths_file).read_text().splitlines() if "\t" in line]
     missing_snapshots = [p for kind, p in listed if kind == "other submission (snapshot)" and not os.path.isfile(p)]
@@ -274,8 +328,12 @@ def control_command(build, paths_file, scratch):
 if __name__ == "__main__":
     if len(sys.argv) == 6 and sys.argv[1] == "list":
         list_command(*sys.argv[2:])
+    elif len(sys.argv) == 3 and sys.argv[1] == "list-system":
+        list_system_command(sys.argv[2])
     elif len(sys.argv) == 4 and sys.argv[1] == "fill":
         fill_command(*sys.argv[2:])
+    elif len(sys.argv) == 4 and sys.argv[1] == "object-size":
+        object_size_command(*sys.argv[2:])
     elif len(sys.argv) == 5 and sys.argv[1] == "control":
         control_command(*sys.argv[2:])
     else:

@@ -31,6 +31,7 @@
 #include "pipeline/snapshot.h"
 #include "pipeline/work_lock.h"
 #include "pipeline/source_tree.h"
+#include "sandbox/folder_usage.h"
 #include "sandbox/process.h"
 #include "sandbox/sandbox.h"
 
@@ -250,9 +251,27 @@ struct BuildInputs {
     fs::path snapshot;   // the submission's student files
 };
 
+// The whole of a submission's build folder (RLIMIT_FSIZE bounds each file
+// alone, and a lab's object and binary each take what the source makes them:
+// a few lines of assembler write hundreds of MiB). A real build takes 1 to 20
+// MiB, every lab of the course together; a sanitized lab's, a few times one.
+constexpr std::size_t max_build_folder_bytes = std::size_t(256) << 20;
+
+// A build step's outcome; over_folder_limit: stopped past
+// max_build_folder_bytes, and what it wrote removed again.
+struct BuildStepResult : ProcessResult {
+    bool over_folder_limit = false;
+};
+
+std::string build_folder_message() {
+    return fmt::format("stopped: the build wrote more than {} MiB into its build folder, the limit for a "
+                       "submission's build (a lab's build takes a few MiB); what it wrote was removed",
+                       max_build_folder_bytes >> 20);
+}
+
 // Runs a step of a submission's build in the sandbox.
-ProcessResult sandboxed_build_step(const GradeOptions& o, const std::vector<std::string>& argv,
-                                   const fs::path& build_dir, const BuildInputs& in, double timeout) {
+BuildStepResult sandboxed_build_step(const GradeOptions& o, const std::vector<std::string>& argv,
+                                     const fs::path& build_dir, const BuildInputs& in, double timeout) {
     SandboxSpec sb;
     sb.argv = argv;
     if (!sb.argv.empty() && sb.argv[0].find('/') == std::string::npos) sb.argv[0] = "/usr/bin/" + sb.argv[0];
@@ -266,14 +285,23 @@ ProcessResult sandboxed_build_step(const GradeOptions& o, const std::vector<std:
     sb.limits.memory_bytes = std::size_t(8) << 30;
     sb.limits.max_processes = 256;
     sb.limits.max_output_file_bytes = std::size_t(1) << 30;
+    sb.limits.max_output_dir_bytes = max_build_folder_bytes;
     sb.limits.max_captured_bytes = 64 << 10;
     sb.limits.tmp_bytes = std::size_t(512) << 20;
     apply_sandbox_defaults(o, sb);
+    const FolderFiles before = folder_files(build_dir);
     SandboxResult r = run_sandboxed(sb);
-    ProcessResult out;
+    BuildStepResult out;
     out.timed_out = r.timed_out;
     out.exit_code = r.started && r.exited ? r.exit_code : -1;
     out.output = r.stdout_text + r.stderr_text + (r.started ? "" : r.error);
+    if (r.output_dir_exceeded) {
+        // Not kept on the grader's disk (a class of such builds would fill it).
+        remove_files_written_since(build_dir, before);
+        out.over_folder_limit = true;
+        out.exit_code = -1;
+        out.output = build_folder_message() + "\n" + out.output;
+    }
     return out;
 }
 
@@ -555,7 +583,7 @@ void build_labs(const GradeOptions& o, const std::vector<std::string>& buildable
         const std::string script = submission_build_script(shared_build_commands(shared, lr.lab), shared.src,
                                                             shared.build, snapshot, build_dir);
         const auto start = std::chrono::steady_clock::now();
-        ProcessResult b = sandboxed_build_step(o, {"/bin/sh", "-c", script}, build_dir, in, 900);
+        BuildStepResult b = sandboxed_build_step(o, {"/bin/sh", "-c", script}, build_dir, in, 900);
         lr.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         ++built;
         if (b.exit_code != 0 || !fs::exists(bin_dir / ("lab-" + lr.lab), ec)) {
@@ -564,7 +592,7 @@ void build_labs(const GradeOptions& o, const std::vector<std::string>& buildable
                                        : tail(with_student_file_names(b.output, snapshot / lr.lab,
                                                                       layout.prefix + lr.lab + "/"),
                                               12000);
-            lr.build_error = first_compiler_error(lr.build_log);
+            lr.build_error = b.over_folder_limit ? build_folder_message() : first_compiler_error(lr.build_log);
         }
     }
 }
@@ -642,8 +670,8 @@ fs::path build_sanitized_lab(const GradeOptions& o, const std::string& lab, cons
         configure_command(in_tree, build_dir, snapshot, false, {lab}, framework, in.given);
     // Without _GLIBCXX_ASSERTIONS: ASan then names the bad access itself.
     configure.insert(configure.end(), {"-DGFX_SANITIZE=ON", "-DCMAKE_CXX_FLAGS=-g -O1"});
-    ProcessResult conf = sandboxed_build_step(o, configure, build_dir, in, 300);
-    ProcessResult b = conf.exit_code != 0 ? conf
+    BuildStepResult conf = sandboxed_build_step(o, configure, build_dir, in, 300);
+    BuildStepResult b = conf.exit_code != 0 ? conf
                                           : sandboxed_build_step(o, {"cmake", "--build", build_dir.string(), "-j",
                                                                      std::to_string(o.build_jobs), "--target", "lab-" + lab},
                                                                  build_dir, in, 900);

@@ -4,6 +4,7 @@
 // (1.6 GB once, graded as if nothing had happened).
 #include <cstdint>
 #include <filesystem>
+#include <map>
 
 namespace gfx::grade {
 
@@ -16,5 +17,14 @@ struct FolderUsage {
 
 // Walks `dir` without following links, counting at most `max_entries`.
 FolderUsage folder_usage(const std::filesystem::path& dir, std::size_t max_entries);
+
+// The files of a folder with their last write times: taken before a run that
+// updates the folder (a build), so that what the run wrote can be undone.
+using FolderFiles = std::map<std::filesystem::path, std::filesystem::file_time_type>;
+FolderFiles folder_files(const std::filesystem::path& dir);
+
+// Removes every file of `dir` that `before` lacks or that was written since
+// (links and folders stay); the bytes it freed.
+std::uintmax_t remove_files_written_since(const std::filesystem::path& dir, const FolderFiles& before);
 
 }  // namespace gfx::grade

@@ -18,6 +18,7 @@
 #include <gfx/files.h>
 
 #include "sandbox/folder_usage.h"
+#include "sandbox/system_files.h"
 #include "sandbox/tree_cpu.h"
 
 #include <fcntl.h>
@@ -756,7 +757,7 @@ std::vector<std::string> bwrap_arguments(const Probe& probe, const SandboxSpec& 
     std::vector<std::string> a = {
         probe.bwrap,         "--unshare-all", "--unshare-user", "--disable-userns",
         "--die-with-parent", "--new-session", "--hostname",     "sandbox"};
-    std::vector<fs::path> visible = {"/usr", "/etc", "/dev", "/proc", "/tmp"};
+    std::vector<fs::path> visible = {"/usr", "/dev", "/proc", "/tmp"};
     a.insert(a.end(), {"--ro-bind", "/usr", "/usr"});
     // Merged /usr makes these symlinks; older layouts have real folders.
     for (const char* dir : {"/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"}) {
@@ -770,7 +771,11 @@ std::vector<std::string> bwrap_arguments(const Probe& probe, const SandboxSpec& 
             visible.push_back(dir);
         }
     }
-    a.insert(a.end(), {"--ro-bind", "/etc", "/etc", "--dev", "/dev", "--proc", "/proc"});
+    // Of /etc, the allowlist alone (system_files.h).
+    for (const SystemFile& file : etc_allowlist()) visible.push_back(file.path);
+    const std::vector<std::string> etc = etc_bwrap_arguments();
+    a.insert(a.end(), etc.begin(), etc.end());
+    a.insert(a.end(), {"--dev", "/dev", "--proc", "/proc"});
     a.insert(a.end(), {"--size", std::to_string(std::max<std::size_t>(spec.limits.tmp_bytes, 4096)),
                        "--tmpfs", "/tmp"});
     if (spec.allow_gpu) {
@@ -804,8 +809,10 @@ std::vector<std::string> bwrap_arguments(const Probe& probe, const SandboxSpec& 
             a.insert(a.end(), {"--ro-bind", "/dev/null", path.string()});
         }
     }
-    a.insert(a.end(), {"--bind", output_dir.string(), output_dir.string(), "--chdir",
-                       output_dir.string(), "--json-status-fd", "4", "--"});
+    a.insert(a.end(), {"--bind", output_dir.string(), output_dir.string()});
+    // The root (bwrap's tmpfs, where /etc's folder and the mount points are)
+    // read-only once they are made: a run writes its output folder and /tmp.
+    a.insert(a.end(), {"--remount-ro", "/", "--chdir", output_dir.string(), "--json-status-fd", "4", "--"});
     a.insert(a.end(), spec.argv.begin(), spec.argv.end());
     return a;
 }
@@ -1460,6 +1467,9 @@ std::vector<EnforcementItem> sandbox_enforcement() {
     items.push_back({"file isolation", bwrap,
                      bwrap ? "each run sees the system, its allowlisted folders and its output folder only"
                            : "none: a run reads whatever the grader's user can"});
+    items.push_back({"system files", bwrap,
+                     bwrap ? "/usr, and of /etc only: " + etc_visible_paths()
+                           : "all of /etc and the rest of the machine"});
     items.push_back({"network isolation", bwrap,
                      bwrap ? "own network namespace: no route out, not even to the host's loopback" : "none: a run reaches the network"});
     items.push_back({"cgroups", p.cgroups.version != 0 && !p.cgroups.memory_not_charged, p.cgroups.describe()});

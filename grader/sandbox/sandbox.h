@@ -3,7 +3,8 @@
 // under bubblewrap where it can run, with resource limits alone where not.
 //
 // Under bubblewrap the process sees /usr (and the /bin, /lib*, /sbin links),
-// /etc, a fresh /dev and /proc, a private /tmp of bounded size, the folders in
+// of /etc only what compilers and programs need (system_files.h), a fresh
+// /dev and /proc, a private /tmp of bounded size, the folders in
 // `read_only` and `output_dir`, and nothing else: no network, no other
 // processes, no solutions or other submissions unless a caller binds them.
 // When the grader runs as root, the process also runs as an unprivileged uid of
