@@ -14,6 +14,11 @@ if(TARGET gfx-grade)
                  COMMAND bash "${_grade_test}" ${check} $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}" "${_grade_work}")
         set_tests_properties(grader.${check} PROPERTIES TIMEOUT 600 RESOURCE_LOCK grade-fixture)
     endforeach()
+    # The framework built in the work folder before the robustness checks build
+    # it in theirs (tests/robustness.cmake): theirs then comes from ccache.
+    add_test(NAME grader.framework
+             COMMAND bash "${_grade_test}" framework $<TARGET_FILE:gfx-grade> "${CMAKE_SOURCE_DIR}" "${_grade_work}")
+    set_tests_properties(grader.framework PROPERTIES TIMEOUT 600 FIXTURES_SETUP grade-framework)
     # On the real labs; a student release has no solutions to grade.
     set(_real_checks labs_not_attempted)
     if(EXISTS "${GFX_SOLUTIONS_ROOT}")
@@ -40,7 +45,8 @@ if(TARGET gfx-grade)
     # no timings yet, and ctest starts the costliest first. So the groups above
     # go on beside each other from the start, and the run ends with the many
     # short tests spread over the cores rather than one long test alone.
-    foreach(check_cost IN ITEMS fixture_solutions:90 fixture_unsandboxed:4 fixture_stubs:10 fixture_one_wrong:9
+    foreach(check_cost IN ITEMS framework:50 fixture_solutions:90 fixture_unsandboxed:4 fixture_stubs:10
+                                fixture_one_wrong:9
                                 fixture_compile_error:8 fixture_missing_file:2 fixture_golden:12
                                 fixture_batch:25 bad_input:1 labs_not_attempted:70 solutions_full:45
                                 bless_check:6 labs_feedback:60 release:160)

@@ -48,6 +48,17 @@ one_wrong() {
 }
 
 case $check in
+framework)
+    # The setup of the tests that grade in a work folder of their own
+    # (tests/robustness.cmake): the framework built here first, so that their
+    # build of it, the same commands, finds every object in ccache. Started
+    # together, as ctest did, the two folders compiled it twice.
+    cp -r "$src/tests/fixture_lab/labs" "$tmp/framework_setup"
+    "$grader" grade "$tmp/framework_setup" "${fixture[@]}" --case fixture.shade.gradient --out "$tmp/out" \
+        >"$tmp/log" 2>&1
+    rc=$?; [[ $rc == 0 || $rc == 1 ]] || { cat "$tmp/log"; fail "grading the stubs exited $rc"; }
+    [[ -s $work/framework/framework/libgfx_framework.a ]] || fail "no framework library in $work/framework"
+    ;;
 fixture_solutions)
     "$grader" grade "$src/tests/fixture_lab/solutions" "${fixture[@]}" --out "$tmp/out" >"$tmp/log" 2>&1
     rc=$?; [[ $rc == 0 ]] || { cat "$tmp/log"; fail "grading the solution exited $rc"; }

@@ -15,6 +15,10 @@ if(TARGET gfx-grade)
                                                             SKIP_RETURN_CODE 77)
     endforeach()
     # COST: seconds, as in grader.cmake (a fixture's setup starts first anyway).
-    set_tests_properties(robustness.hostile_batch PROPERTIES FIXTURES_SETUP robustness-class COST 120)
+    # They build the framework in their work folder after grader.framework has
+    # built it in the grader tests' (tests/grader.cmake): the same compile
+    # commands, every object then from ccache.
+    set_tests_properties(robustness.hostile_batch PROPERTIES FIXTURES_SETUP robustness-class
+                                                             FIXTURES_REQUIRED grade-framework COST 120)
     set_tests_properties(robustness.kill_and_resume PROPERTIES FIXTURES_REQUIRED robustness-class COST 40)
 endif()
