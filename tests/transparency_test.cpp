@@ -421,14 +421,98 @@ TEST_CASE("a differently arranged correct over stays within the one-step toleran
         Framebuffer lerp(192, 192, cube_bg), dbl(192, 192, cube_bg);
         for (const Triangle& t : tris)
             for_each_fragment(t, 192, 192, [&](const Fragment& f) {
-                glm::vec4& b = lerp.at(f.x, f.y).rgba;
-                b = b + f.rgba.a * (glm::vec4(glm::vec3(f.rgba), 1.0f) - b);
-                glm::vec4& d = dbl.at(f.x, f.y).rgba;
+                Pixel b = lerp.at(f.x, f.y);
+                b.rgba = b.rgba + f.rgba.a * (glm::vec4(glm::vec3(f.rgba), 1.0f) - b.rgba);
+                lerp.set(f.x, f.y, b);
+                Pixel d = dbl.at(f.x, f.y);
                 const double a = f.rgba.a;
-                d = glm::vec4(glm::dvec4(a * glm::dvec3(f.rgba) + (1.0 - a) * glm::dvec3(d),
-                                         a + (1.0 - a) * d.a));
+                d.rgba =
+                    glm::vec4(glm::dvec4(a * glm::dvec3(f.rgba) + (1.0 - a) * glm::dvec3(d.rgba),
+                                         a + (1.0 - a) * d.rgba.a));
+                dbl.set(f.x, f.y, d);
             });
         CHECK(diff(lerp.to_image(), ref.to_image()).max <= 1);
         CHECK(diff(dbl.to_image(), ref.to_image()).max <= 1);
+    }
+}
+
+namespace {
+
+// Every fragment for_each_span emits, one per pixel, in its order.
+std::vector<Fragment> span_fragments(const Triangle& t, const gfx::PixelRect& clip) {
+    std::vector<Fragment> out;
+    for_each_span(t, clip, [&](const FragmentSpan& s) {
+        CHECK(s.count > 0);
+        CHECK(s.count <= span_capacity);
+        CHECK(s.rgba.count == s.count);
+        for (int i = 0; i < s.count; ++i)
+            out.push_back(
+                {s.x + i, s.y, s.depth[i], {s.rgba.r[i], s.rgba.g[i], s.rgba.b[i], s.rgba.a[i]}});
+    });
+    return out;
+}
+
+bool same_fragments(const std::vector<Fragment>& a, const std::vector<Fragment>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].depth != b[i].depth ||
+            a[i].rgba != b[i].rgba)
+            return false;
+    return true;
+}
+
+}  // namespace
+
+TEST_CASE("for_each_span emits for_each_fragment's fragments, bit for bit and in order") {
+    // The soup (rows wider than span_capacity, clipped to the image and to a
+    // tile), and a triangle whose depth crosses the near and far planes, so
+    // that its rows are cut where fragments are clipped.
+    std::vector<Triangle> tris = triangle_soup(300, 200, 60, 5);
+    const glm::vec4 c{0.2f, 0.4f, 0.6f, 0.5f};
+    tris.push_back({{{{-20, 10, -1.6f}, c}, {{290, 40, 0.7f}, c}, {{40, 190, -0.3f}, c}}});
+    std::size_t fragments = 0;
+    for (const Triangle& t : tris)
+        for (const gfx::PixelRect clip : {gfx::PixelRect{0, 0, 300, 200}, {64, 64, 192, 192}}) {
+            std::vector<Fragment> want;
+            for_each_fragment(t, clip, [&](const Fragment& f) { want.push_back(f); });
+            CHECK(same_fragments(span_fragments(t, clip), want));
+            fragments += want.size();
+        }
+    CHECK(fragments > 30000);
+    // The last triangle is clipped by depth within its rows: fewer fragments
+    // than covered pixels, so the cut rows above were exercised.
+    const Triangle& cut = tris.back();
+    std::size_t covered = 0;
+    gfx::WindowVertex<float> corner[3];
+    for (int i = 0; i < 3; ++i) corner[i] = {cut.v[i].position.x, cut.v[i].position.y, 0.0f};
+    gfx::rasterize(corner[0], corner[1], corner[2], 300, 200, [&](int, int, float) { ++covered; });
+    const std::size_t kept = span_fragments(cut, {0, 0, 300, 200}).size();
+    CHECK(kept > 1000);
+    CHECK(kept < covered - 1000);
+    // The control: a fragment list with one float changed is told apart.
+    std::vector<Fragment> want;
+    for_each_fragment(tris[0], 300, 200, [&](const Fragment& f) { want.push_back(f); });
+    std::vector<Fragment> changed = want;
+    REQUIRE(!changed.empty());
+    changed[changed.size() / 2].rgba.g = std::nextafter(changed[changed.size() / 2].rgba.g, 2.0f);
+    CHECK_FALSE(same_fragments(changed, want));
+}
+
+TEST_CASE("over on a span gives every pixel what a span of one pixel gives it") {
+    // Spans of every length up to 19 (the vector loop's remainders included),
+    // against over() on one pixel at a time.
+    for (int n = 1; n < 20; ++n) {
+        std::vector<float> fr(n), fg(n), fb(n), fa(n), br(n), bg(n), bb(n), ba(n);
+        for (int i = 0; i < n; ++i) {
+            fr[i] = 0.05f * i, fg[i] = 1.0f - 0.03f * i, fb[i] = 0.5f, fa[i] = 0.07f * i;
+            br[i] = 0.3f, bg[i] = 0.01f * i, bb[i] = 0.9f, ba[i] = 0.5f + 0.02f * i;
+        }
+        std::vector<glm::vec4> want(n);
+        for (int i = 0; i < n; ++i)
+            want[i] =
+                over(glm::vec4(fr[i], fg[i], fb[i], fa[i]), glm::vec4(br[i], bg[i], bb[i], ba[i]));
+        over(ConstColourSpan{n, fr.data(), fg.data(), fb.data(), fa.data()},
+             ColourSpan{n, br.data(), bg.data(), bb.data(), ba.data()});
+        for (int i = 0; i < n; ++i) CHECK(glm::vec4(br[i], bg[i], bb[i], ba[i]) == want[i]);
     }
 }

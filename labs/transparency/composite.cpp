@@ -13,6 +13,11 @@
 //    Graphics: Principles and Practice, section 17.6; Shirley & Marschner,
 //    Fundamentals of Computer Graphics, "Alpha compositing"). The colour rows
 //    are exact when B is opaque, as every scene's background is.
+//    You write it for a span of pixels at once: the given code hands over()
+//    the fragments that one triangle leaves side by side on a row (`front`)
+//    and the pixels they land on (`back`), each as four arrays r, g, b, a
+//    (ColourSpan, raster.h). One call per span instead of one per pixel, and
+//    a plain loop over i that the compiler turns into vector instructions.
 //
 // 2. transparency.sort: composite whole triangles back to front, ordered by the
 //    depth of their centroid, zc = (z0 + z1 + z2) / 3 (the painter's algorithm;
@@ -43,14 +48,19 @@
 
 namespace transparency {
 
-// transparency.over. Inputs: a fragment `front` (straight colour, opacity
-// front.a) and the pixel `back`. Output: front over back (the formulas above),
+// transparency.over. Inputs: `front`, the colours of back.count fragments
+// (straight colour front.r[i], front.g[i], front.b[i] and opacity front.a[i]),
+// and `back`, the pixels they land on (fragment i on pixel i). Output: every
+// pixel i < back.count of `back` replaced by fragment i over it (the formulas
+// above), e.g. with Fa = front.a[i]:
+//     back.r[i] = Fa front.r[i] + (1 - Fa) back.r[i]   (g and b alike)
+//     back.a[i] = Fa + (1 - Fa) back.a[i]
 // unclamped and unrounded (the image is rounded once, at the end); alpha 0
-// leaves `back` exactly, alpha 1 replaces it.
-glm::vec4 over(const glm::vec4& front, const glm::vec4& back) {
+// leaves the pixel exactly, alpha 1 replaces it.
+void over(ConstColourSpan front, ColourSpan back) {
     GFX_TODO("transparency.over");
     (void)front;
-    return back;  // stub: the fragment leaves the pixel unchanged
+    (void)back;  // stub: the fragments leave the pixels unchanged
 }
 
 // transparency.sort. Output: the depth of the triangle's centroid in window
@@ -75,7 +85,9 @@ void sort_back_to_front(std::vector<Triangle>& triangles) {
 // k is the nearest fragment strictly behind layer k - 1 (of equal depths the
 // first drawn; a fragment at the depth just peeled is dropped), and fb's depth
 // the nearest layer's. Returns the number of layers peeled. Fragments come from
-// for_each_fragment (composite.h).
+// for_each_fragment (raster.h); fb.at(x, y) reads a pixel and fb.set(x, y, p)
+// writes it; over(front, back) on two glm::vec4 (composite.h) composites one
+// colour over another with your over().
 int depth_peel(const std::vector<Triangle>& triangles, Framebuffer& fb, int max_passes) {
     GFX_TODO("transparency.peel");
     (void)triangles;

@@ -10,8 +10,9 @@ namespace transparency {
 
 // --- written by students (composite.cpp) -----------------------------------
 
-// "over" (Porter & Duff 1984) with straight colour: front over back.
-glm::vec4 over(const glm::vec4& front, const glm::vec4& back);
+// "over" (Porter & Duff 1984) with straight colour, on a span of pixels:
+// fragment i of `front` over pixel i of `back`, for i < back.count, in place.
+void over(ConstColourSpan front, ColourSpan back);
 
 // The depth of a triangle's centroid: the mean of its three vertex depths.
 float centroid_depth(const Triangle& triangle);
@@ -34,9 +35,13 @@ float wboit_weight(float depth);
 
 // --- given -------------------------------------------------------------------
 
+// One fragment over one pixel: your over() above on a span of one pixel.
+glm::vec4 over(const glm::vec4& front, const glm::vec4& back);
+
 // Composites every fragment of `triangles`, in the order given, over the
-// pixel it lands on; the pixel keeps the nearest depth drawn into it. No depth
-// test: every translucent fragment counts.
+// pixel it lands on, a span at a time (for_each_span, then your over() on the
+// span); the pixel keeps the nearest depth drawn into it. No depth test: every
+// translucent fragment counts.
 void composite_in_order(const std::vector<Triangle>& triangles, Framebuffer& fb);
 
 }  // namespace transparency

@@ -13,6 +13,11 @@
 //    Graphics: Principles and Practice, section 17.6; Shirley & Marschner,
 //    Fundamentals of Computer Graphics, "Alpha compositing"). The colour rows
 //    are exact when B is opaque, as every scene's background is.
+//    You write it for a span of pixels at once: the given code hands over()
+//    the fragments that one triangle leaves side by side on a row (`front`)
+//    and the pixels they land on (`back`), each as four arrays r, g, b, a
+//    (ColourSpan, raster.h). One call per span instead of one per pixel, and
+//    a plain loop over i that the compiler turns into vector instructions.
 //
 // 2. transparency.sort: composite whole triangles back to front, ordered by the
 //    depth of their centroid, zc = (z0 + z1 + z2) / 3 (the painter's algorithm;
@@ -44,11 +49,15 @@
 
 namespace transparency {
 
-glm::vec4 over(const glm::vec4& front, const glm::vec4& back) {
-    const float fa = front.a;
-    const float keep = 1.0f - fa;
-    return {fa * front.r + keep * back.r, fa * front.g + keep * back.g,
-            fa * front.b + keep * back.b, fa + keep * back.a};
+void over(ConstColourSpan front, ColourSpan back) {
+    for (int i = 0; i < back.count; ++i) {
+        const float fa = front.a[i];
+        const float keep = 1.0f - fa;
+        back.r[i] = fa * front.r[i] + keep * back.r[i];
+        back.g[i] = fa * front.g[i] + keep * back.g[i];
+        back.b[i] = fa * front.b[i] + keep * back.b[i];
+        back.a[i] = fa + keep * back.a[i];
+    }
 }
 
 float centroid_depth(const Triangle& triangle) {
@@ -113,11 +122,12 @@ int depth_peel(const std::vector<Triangle>& triangles, Framebuffer& fb, int max_
         for (int x = 0; x < width; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
                                   static_cast<std::size_t>(x);
-            Pixel& px = fb.at(x, y);
+            Pixel px = fb.at(x, y);
             for (int k = layers - 1; k >= 0; --k)
                 if (layer_depth[static_cast<std::size_t>(k)][i] != depth_none)
                     px.rgba = over(layer_colour[static_cast<std::size_t>(k)][i], px.rgba);
             if (layers > 0) px.depth = std::max(px.depth, layer_depth[0][i]);
+            fb.set(x, y, px);
         }
     return layers;
 }
@@ -148,11 +158,12 @@ void weighted_blended(const std::vector<Triangle>& triangles, Framebuffer& fb) {
             const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
                                   static_cast<std::size_t>(x);
             if (!(accum[i].a > 0.0f)) continue;  // no fragment (or only alpha 0): background
-            Pixel& px = fb.at(x, y);
+            Pixel px = fb.at(x, y);
             const float r = revealage[i];
             const glm::vec3 average = glm::vec3(accum[i]) / std::max(accum[i].a, 1e-5f);
             const glm::vec3 rgb = average * (1.0f - r) + glm::vec3(px.rgba) * r;
             px.rgba = glm::vec4(rgb, (1.0f - r) + px.rgba.a * r);
+            fb.set(x, y, px);
         }
 }
 

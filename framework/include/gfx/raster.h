@@ -20,6 +20,10 @@
 //   // (a + t (b - a) on its attributes; zbuffer::interpolate is one):
 //   gfx::rasterize(a, b, c, width, height, emit, zbuffer::interpolate);
 //
+//   // The same pixels a row at a time (a lab that works on spans of pixels):
+//   gfx::rasterize_rows(a, b, c, gfx::PixelRect{0, 0, width, height},
+//                       [&](const gfx::RowSpan<Color>& row) { /* row.x_first .. row.x_last */ });
+//
 //   // (b) Clip-space triangles (after the projection matrix): near-plane
 //   // clipping, perspective divide, gfx::viewport's mapping, optional culling,
 //   // perspective-correct attributes; emit also gets the window depth (NDC z).
@@ -101,6 +105,31 @@ struct LerpFields {
 
 // ---- (a) window-space triangles ----------------------------------------------
 
+// One row of a triangle as the rasterizer walks it: the covered pixels
+// x_first .. x_last of row y (inside the clip rectangle), and what gives each
+// its attributes: lerp(left, right, t(x)), where left and right are the
+// attributes at the row's two exact edge crossings. For a lab that processes
+// a row at a time (a span of pixels per call instead of one).
+template <class A>
+struct RowSpan {
+    int y = 0;
+    int x_first = 0, x_last = 0;  // inclusive, x_first <= x_last
+    double x_left = 0.0;          // the left edge crossing (x_first = ceil(x_left) or the clip)
+    double inv_span = 0.0;        // 1 / (x_right - x_left)
+    A left{}, right{};
+    // How far across the row pixel x is: 0 at the left crossing, 1 at the right.
+    double t(int x) const { return (x - x_left) * inv_span; }
+    // For LerpFields: base[i] + float(t(x)) * step[i] is float field i of
+    // lerp(left, right, t(x)), bit for bit (n = sizeof(A) / sizeof(float)).
+    void field_steps(float* base, float* step) const {
+        static_assert(std::is_trivially_copyable_v<A> && sizeof(A) % sizeof(float) == 0);
+        constexpr std::size_t n = sizeof(A) / sizeof(float);
+        std::memcpy(base, &left, sizeof(A));
+        std::memcpy(step, &right, sizeof(A));
+        for (std::size_t i = 0; i < n; ++i) step[i] -= base[i];
+    }
+};
+
 namespace raster_detail {
 
 template <class A>
@@ -141,10 +170,11 @@ struct Edge {
     double t_at(double y) const { return (y - lower->y) / dy; }
 };
 
-// Fills the rows of a triangle whose corners are sorted (lo, mid, hi).
-template <class A, class Emit, class Lerp>
+// Calls row(RowSpan) for each row of a triangle whose corners are sorted
+// (lo, mid, hi) that covers at least one pixel centre inside `clip`.
+template <class A, class Row, class Lerp>
 void fill_sorted(const WindowVertex<A>& lo, const WindowVertex<A>& mid, const WindowVertex<A>& hi,
-                 const PixelRect& clip, Emit& emit, Lerp& lerp) {
+                 const PixelRect& clip, Row& row, Lerp& lerp) {
     // Rows ceil(y_lo) .. ceil(y_hi) - 1 (a centre on the bottom corner's row
     // is in, one on the top corner's row is out), clipped to the image in
     // double before any conversion to int.
@@ -171,31 +201,38 @@ void fill_sorted(const WindowVertex<A>& lo, const WindowVertex<A>& mid, const Wi
         const double col_first = std::max(std::ceil(x_left), first_column);
         const double col_last = std::min(std::ceil(x_right) - 1.0, last_column);
         if (!(col_first <= col_last)) continue;  // empty, off-screen (or NaN)
-        const A a_left = lerp(e_left->lower->attr, e_left->upper->attr, e_left->t_at(yd));
-        const A a_right = lerp(e_right->lower->attr, e_right->upper->attr, e_right->t_at(yd));
         // t = (x - x_left) / (x_right - x_left) across the row, as one
         // multiplication per pixel; x_right > x_left here.
-        const double inv_span = 1.0 / (x_right - x_left);
-        const int x_first = static_cast<int>(col_first), x_last = static_cast<int>(col_last);
-        if constexpr (std::is_same_v<std::remove_cvref_t<Lerp>, LerpFields>) {
-            // LerpFields with (b - a) hoisted out of the loop: the same floats.
-            constexpr std::size_t n = sizeof(A) / sizeof(float);
-            float base[n], step[n];
-            std::memcpy(base, &a_left, sizeof(A));
-            std::memcpy(step, &a_right, sizeof(A));
-            for (std::size_t i = 0; i < n; ++i) step[i] -= base[i];
-            for (int x = x_first; x <= x_last; ++x) {
-                const float t = static_cast<float>((x - x_left) * inv_span);
-                float f[n];
-                for (std::size_t i = 0; i < n; ++i) f[i] = base[i] + t * step[i];
-                A out;
-                std::memcpy(&out, f, sizeof(A));
-                emit(x, y, static_cast<const A&>(out));
-            }
-        } else {
-            for (int x = x_first; x <= x_last; ++x)
-                emit(x, y, static_cast<const A&>(lerp(a_left, a_right, (x - x_left) * inv_span)));
+        const RowSpan<A> span{y,
+                              static_cast<int>(col_first),
+                              static_cast<int>(col_last),
+                              x_left,
+                              1.0 / (x_right - x_left),
+                              lerp(e_left->lower->attr, e_left->upper->attr, e_left->t_at(yd)),
+                              lerp(e_right->lower->attr, e_right->upper->attr, e_right->t_at(yd))};
+        row(span);
+    }
+}
+
+// Calls emit(x, y, attributes) for every pixel of `row`, left to right.
+template <class A, class Emit, class Lerp>
+void emit_pixels(const RowSpan<A>& row, Emit& emit, Lerp& lerp) {
+    if constexpr (std::is_same_v<std::remove_cvref_t<Lerp>, LerpFields>) {
+        // LerpFields with (b - a) hoisted out of the loop: the same floats.
+        constexpr std::size_t n = sizeof(A) / sizeof(float);
+        float base[n], step[n];
+        row.field_steps(base, step);
+        for (int x = row.x_first; x <= row.x_last; ++x) {
+            const float t = static_cast<float>(row.t(x));
+            float f[n];
+            for (std::size_t i = 0; i < n; ++i) f[i] = base[i] + t * step[i];
+            A out;
+            std::memcpy(&out, f, sizeof(A));
+            emit(x, row.y, static_cast<const A&>(out));
         }
+    } else {
+        for (int x = row.x_first; x <= row.x_last; ++x)
+            emit(x, row.y, static_cast<const A&>(lerp(row.left, row.right, row.t(x))));
     }
 }
 
@@ -206,6 +243,30 @@ void fill_sorted(const WindowVertex<A>& lo, const WindowVertex<A>& mid, const Wi
 template <class A>
 double signed_area2(const WindowVertex<A>& a, const WindowVertex<A>& b, const WindowVertex<A>& c) {
     return (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+}
+
+// The pixels of rasterize below (the same tie rule, the same attributes), a
+// row at a time: row(const RowSpan<A>&) for each row that covers a pixel
+// inside `clip`, bottom to top. rasterize is this with a loop over each row's
+// pixels.
+template <class A, class Row, class Lerp = LerpFields>
+bool rasterize_rows(const WindowVertex<A>& a, const WindowVertex<A>& b, const WindowVertex<A>& c,
+                    const PixelRect& clip, Row&& row, Lerp&& lerp = {}) {
+    using raster_detail::below;
+    if (clip.x1 <= clip.x0 || clip.y1 <= clip.y0) return false;
+    if (!raster_detail::in_range(a) || !raster_detail::in_range(b) || !raster_detail::in_range(c))
+        return false;
+    const WindowVertex<A>* lo = &a;
+    const WindowVertex<A>* mid = &b;
+    const WindowVertex<A>* hi = &c;
+    if (below(*mid, *lo)) std::swap(lo, mid);
+    if (below(*hi, *mid)) std::swap(mid, hi);
+    if (below(*mid, *lo)) std::swap(lo, mid);
+    // From the sorted corners, so that the corners' order never decides
+    // whether a nearly flat triangle counts as flat.
+    if (signed_area2(*lo, *mid, *hi) == 0.0) return false;
+    raster_detail::fill_sorted(*lo, *mid, *hi, clip, row, lerp);
+    return true;
 }
 
 // Calls emit(x, y, attributes) once for every pixel centre (x, y) of the
@@ -238,21 +299,8 @@ bool rasterize(const WindowVertex<A>& a, const WindowVertex<A>& b, const WindowV
 template <class A, class Emit, class Lerp = LerpFields>
 bool rasterize(const WindowVertex<A>& a, const WindowVertex<A>& b, const WindowVertex<A>& c,
                const PixelRect& clip, Emit&& emit, Lerp&& lerp = {}) {
-    using raster_detail::below;
-    if (clip.x1 <= clip.x0 || clip.y1 <= clip.y0) return false;
-    if (!raster_detail::in_range(a) || !raster_detail::in_range(b) || !raster_detail::in_range(c))
-        return false;
-    const WindowVertex<A>* lo = &a;
-    const WindowVertex<A>* mid = &b;
-    const WindowVertex<A>* hi = &c;
-    if (below(*mid, *lo)) std::swap(lo, mid);
-    if (below(*hi, *mid)) std::swap(mid, hi);
-    if (below(*mid, *lo)) std::swap(lo, mid);
-    // From the sorted corners, so that the corners' order never decides
-    // whether a nearly flat triangle counts as flat.
-    if (signed_area2(*lo, *mid, *hi) == 0.0) return false;
-    raster_detail::fill_sorted(*lo, *mid, *hi, clip, emit, lerp);
-    return true;
+    auto pixels = [&](const RowSpan<A>& row) { raster_detail::emit_pixels(row, emit, lerp); };
+    return rasterize_rows(a, b, c, clip, pixels, lerp);
 }
 
 // Tiles for drawing many triangles with a cache-sized piece of the
