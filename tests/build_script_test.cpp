@@ -96,3 +96,41 @@ TEST_CASE("shell quoting survives quotes and spaces") {
     CHECK(shell_quoted("a b") == "'a b'");
     CHECK(shell_quoted("it's") == "'it'\\''s'");
 }
+
+// The precompiled given header (build_script.h, PrecompiledHeader).
+TEST_CASE("the lab's header is the source's first quoted include, after comments") {
+    using gfx::grade::first_quoted_include;
+    CHECK(first_quoted_include("/* task\n   #include \"no.h\" */\n// x\n\n#include \"scanline.h\"\n#include <a>\n") ==
+          "scanline.h");
+    CHECK(first_quoted_include("#  include \"raster.h\"\n") == "raster.h");
+    // Controls: a system header first, or code before any include: none (GCC
+    // takes a precompiled header only for the first include).
+    CHECK(first_quoted_include("#include <gfx/todo.h>\n#include \"scanline.h\"\n").empty());
+    CHECK(first_quoted_include("#define X 1\n#include \"scanline.h\"\n").empty());
+    CHECK(first_quoted_include("int x;\n#include \"scanline.h\"\n").empty());
+}
+
+TEST_CASE("the header is precompiled with the student file's flags, into the .gch") {
+    const std::string compile = "/usr/bin/c++ -DA=\\\"x\\\" -I/s/lab -I/t/labs/lab -O3 -std=c++20 -MD -MT o.o -MF o.o.d "
+                                "-o o.o -c /s/lab/f.cpp";
+    CHECK(gfx::grade::precompile_command(compile, "/t/labs/lab/f.h", "/p/lab/f.h.gch") ==
+          "/usr/bin/c++ -DA=\\\"x\\\" -I/s/lab -I/t/labs/lab -O3 -std=c++20 -o '/p/lab/f.h.gch' -x c++-header -c "
+          "'/t/labs/lab/f.h'");
+    CHECK(gfx::grade::precompile_command("ar qc lib.a o.o", "/t/f.h", "/p/f.h.gch").empty());  // compiles nothing
+}
+
+TEST_CASE("a student file's compile searches the precompiled header's folder just before the given code's") {
+    Folders f;
+    const fs::path given = f.root / "tree" / "labs" / "lab", pch = f.root / "pch" / "lab";
+    const std::string compile = "c++ -I" + (f.shared_src / "lab").string() + " -I" + given.string() + " -O3 -o " +
+                                (f.shared_build / "f.o").string() + " -c " + (f.shared_src / "lab" / "f.cpp").string();
+    const std::string link = "c++ -I" + given.string() + " f.o -o bin/lab";  // not a compile: unchanged
+    const std::string script = submission_build_script({compile, link}, f.shared_src, f.shared_build, f.snapshot,
+                                                       f.build, {pch, given});
+    CHECK(script.find(" -I" + (f.snapshot / "lab").string() + " -I" + pch.string() + " -I" + given.string() + " ") !=
+          std::string::npos);
+    CHECK(script.find("c++ -I" + given.string() + " f.o -o bin/lab") != std::string::npos);
+    // The control: without one, the command is as ninja gave it.
+    CHECK(submission_build_script({compile}, f.shared_src, f.shared_build, f.snapshot, f.build).find(pch.string()) ==
+          std::string::npos);
+}

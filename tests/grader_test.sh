@@ -79,6 +79,8 @@ fixture_solutions)
     rc=$?; [[ $rc == 0 ]] || { cat "$tmp/log"; fail "grading with a copy of the labs exited $rc"; }
     objs=$(find $given "$work"/given "$work"/shared-build -path '*fixture*' -name '*.o' -newer "$tmp/before-copy" | head -3)
     [[ -z $objs ]] || fail "grading with a copy of the labs compiled the given code again: $objs"
+    # The student file's compile finds the lab's header precompiled (pipeline/build_script.h).
+    ls "$work"/shared-build/*/pch/fixture/shade.h.gch >/dev/null 2>&1 || fail "no precompiled shade.h in $work/shared-build"
     ;;
 fixture_unsandboxed)
     # Fail closed: where bubblewrap cannot run (forced off here, as

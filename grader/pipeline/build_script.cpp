@@ -42,7 +42,7 @@ std::string shell_quoted(const std::string& text) {
 
 std::string submission_build_script(const std::vector<std::string>& commands, const fs::path& shared_src,
                                     const fs::path& shared_build, const fs::path& snapshot,
-                                    const fs::path& build_dir) {
+                                    const fs::path& build_dir, const PrecompiledHeader& pch) {
     // Folder names end with '/' here so that /a/src never matches /a/src2.
     const std::string src_from = shared_src.string() + "/", src_to = snapshot.string() + "/";
     const std::string build_from = shared_build.string() + "/", build_to = build_dir.string() + "/";
@@ -51,6 +51,10 @@ std::string submission_build_script(const std::vector<std::string>& commands, co
     for (std::string c : commands) {
         replace_all(c, src_from, src_to);
         replace_all(c, build_from, build_to);
+        if (!pch.dir.empty() && c.find(" -c ") != std::string::npos) {
+            const std::string given = " -I" + pch.before_dir.string() + " ";
+            replace_all(c, given, " -I" + pch.dir.string() + given);
+        }
         output_folders(c, folders);
         rewritten.push_back(std::move(c));
     }
@@ -60,6 +64,60 @@ std::string submission_build_script(const std::vector<std::string>& commands, co
     // shape of CMake's archive and link commands.
     for (const std::string& c : rewritten) script += c + " || exit $?\n";
     return script;
+}
+
+std::string precompile_command(const std::string& compile, const fs::path& header, const fs::path& gch) {
+    std::istringstream in(compile);
+    std::vector<std::string> words;
+    for (std::string w; in >> w;) words.push_back(w);
+    std::string out;
+    bool compiles = false, writes = false;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        const std::string& w = words[i];
+        if (w == "-MD" || w == "-MMD") continue;
+        if ((w == "-MT" || w == "-MF" || w == "-MQ") && i + 1 < words.size()) {
+            ++i;
+            continue;
+        }
+        if (w == "-o" && i + 1 < words.size()) {
+            out += " -o " + shell_quoted(gch.string());
+            writes = true;
+            ++i;
+        } else if (w == "-c" && i + 1 < words.size()) {
+            out += " -x c++-header -c " + shell_quoted(header.string());
+            compiles = true;
+            ++i;
+        } else {
+            out += " " + w;  // as ninja would pass it to sh (CMake's \"quoted\" macros)
+        }
+    }
+    return compiles && writes ? out.substr(1) : "";
+}
+
+std::string first_quoted_include(const std::string& source) {
+    std::istringstream in(source);
+    bool in_comment = false;
+    for (std::string line; std::getline(in, line);) {
+        std::size_t at = line.find_first_not_of(" \t");
+        if (at == std::string::npos) continue;
+        if (in_comment) {
+            if (line.find("*/") != std::string::npos) in_comment = false;
+            continue;
+        }
+        if (line.compare(at, 2, "/*") == 0) {
+            in_comment = line.find("*/", at + 2) == std::string::npos;
+            continue;
+        }
+        if (line.compare(at, 2, "//") == 0) continue;
+        if (line[at] != '#') return "";  // code before any include
+        const std::size_t word = line.find_first_not_of(" \t", at + 1);
+        if (word == std::string::npos || line.compare(word, 7, "include") != 0) return "";
+        const std::size_t open = line.find_first_not_of(" \t", word + 7);
+        if (open == std::string::npos || line[open] != '"') return "";  // <...>: not the lab's own
+        const std::size_t close = line.find('"', open + 1);
+        return close == std::string::npos ? "" : line.substr(open + 1, close - open - 1);
+    }
+    return "";
 }
 
 }  // namespace gfx::grade

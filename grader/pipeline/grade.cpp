@@ -249,6 +249,7 @@ struct BuildInputs {
     fs::path framework;  // the library's folder
     fs::path given;      // prebuilt_given's build folder
     fs::path snapshot;   // the submission's student files
+    fs::path pch;        // the shared build's precompiled headers (pch/); may be empty
 };
 
 // The whole of a submission's build folder (RLIMIT_FSIZE bounds each file
@@ -278,6 +279,8 @@ BuildStepResult sandboxed_build_step(const GradeOptions& o, const std::vector<st
     sb.output_dir = build_dir;
     sb.output_dir_tree = true;  // incremental: earlier runs' files are updated
     sb.read_only = {in.tree, in.snapshot, in.framework, in.given};
+    std::error_code ec;
+    if (!in.pch.empty() && fs::is_directory(in.pch, ec)) sb.read_only.push_back(in.pch);
     sb.env = {{"PATH", "/usr/local/cuda/bin:/usr/bin:/bin"}, {"HOME", build_dir.string()}, {"LANG", "C.UTF-8"},
               {"CCACHE_DISABLE", "1"}};
     sb.limits.cpu_seconds = timeout;
@@ -462,6 +465,50 @@ std::vector<std::string> shared_build_commands(const SharedBuild& shared, const 
     return commands[key] = command_lines(r.output);
 }
 
+// The lab's precompiled given header (build_script.h), made once per shared
+// build (trusted, outside the sandbox) from the header that the lab's first
+// student file includes first, with that file's compile command; none where
+// there is no such header or it does not precompile (the build reads the
+// header then, as without).
+PrecompiledHeader precompiled_header(const SharedBuild& shared, const fs::path& tree, const LabManifest& m,
+                                     const std::vector<std::string>& commands) {
+    const fs::path given = tree / "labs" / m.lab;
+    std::string file, compile;
+    for (const std::string& f : m.student_files) {
+        const std::string source = " -c " + (shared.src / m.lab / f).string();
+        for (const std::string& c : commands)
+            if (c.size() >= source.size() && c.compare(c.size() - source.size(), source.size(), source) == 0) {
+                file = f;
+                compile = c;
+            }
+        if (!compile.empty()) break;
+    }
+    if (compile.empty()) return {};
+    const std::string header = first_quoted_include(try_read_file(shared.src / m.lab / file).value_or(""));
+    const auto& students = m.student_files;
+    std::error_code ec;
+    if (header.empty() || header.find('/') != std::string::npos || !fs::is_regular_file(given / header, ec) ||
+        std::find(students.begin(), students.end(), header) != students.end())
+        return {};
+    const fs::path dir = shared.build.parent_path() / "pch" / m.lab;
+    const std::string command = precompile_command(compile, given / header, dir / (header + ".gch"));
+    std::lock_guard lock(build_mutex());
+    static std::map<std::string, PrecompiledHeader> made;  // once per run
+    auto found = made.find(dir.string());
+    if (found != made.end()) return found->second;
+    WorkFolderLock folder_lock(dir.string() + ".lock", "precompiling the lab's header");
+    const fs::path stamp = dir / "command.txt";
+    if (command.empty()) return made[dir.string()] = {};
+    if (!fs::exists(dir / (header + ".gch"), ec) || try_read_file(stamp) != command) {
+        fs::remove_all(dir, ec);
+        fs::create_directories(dir);
+        ProcessResult r = run_process({"/bin/sh", "-c", command}, shared.build, 300);
+        if (r.exit_code != 0) return made[dir.string()] = {};
+        write_file_atomic(stamp, command);
+    }
+    return made[dir.string()] = PrecompiledHeader{dir, given};
+}
+
 }  // namespace
 
 fs::path build_solutions(const GradeOptions& o, const std::vector<std::string>& labs) {
@@ -572,7 +619,8 @@ void build_labs(const GradeOptions& o, const std::vector<std::string>& buildable
     const fs::path bin_dir = build_dir / "bin";
     const fs::path framework = prebuilt_framework(o);
     const SharedBuild shared = shared_build(o);
-    const BuildInputs in{prebuilt_source_tree(o).dir, framework.parent_path(), prebuilt_given(o), snapshot};
+    const BuildInputs in{prebuilt_source_tree(o).dir, framework.parent_path(), prebuilt_given(o), snapshot,
+                         shared.build.parent_path() / "pch"};
     fs::create_directories(build_dir);
     int built = 0;
     for (LabResult& lr : result.labs) {
@@ -580,8 +628,10 @@ void build_labs(const GradeOptions& o, const std::vector<std::string>& buildable
         if (progress) progress({name, "build", lr.lab, built, static_cast<int>(buildable.size()), {}, 0});
         std::error_code ec;
         fs::remove(bin_dir / ("lab-" + lr.lab), ec);  // never grade a stale binary
-        const std::string script = submission_build_script(shared_build_commands(shared, lr.lab), shared.src,
-                                                            shared.build, snapshot, build_dir);
+        const std::vector<std::string> commands = shared_build_commands(shared, lr.lab);
+        const PrecompiledHeader pch = precompiled_header(shared, in.tree, lab_manifest(o, lr.lab), commands);
+        const std::string script =
+            submission_build_script(commands, shared.src, shared.build, snapshot, build_dir, pch);
         const auto start = std::chrono::steady_clock::now();
         BuildStepResult b = sandboxed_build_step(o, {"/bin/sh", "-c", script}, build_dir, in, 900);
         lr.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
