@@ -132,20 +132,36 @@ __global__ void counting_render(CountingField field, View view, RenderSettings s
     render_thread(ThreadIndex::current(), field, view, s, pixels);
 }
 
-__global__ void volume_iterations(Fractal f, VolumeGrid g, unsigned long long* total) {
-    __shared__ unsigned long long block_sum;
-    if (threadIdx.x == 0 && threadIdx.y == 0 && threadIdx.z == 0) block_sum = 0;
+// total[0]: the iterations the voxels run. total[1]: what a warp must run, its
+// slowest lane's iterations times 32 (lanes step together; the ones done wait),
+// with the warps laid out as the volume kernel's (x fastest, or z for strided).
+__global__ void volume_iterations(Fractal f, VolumeGrid g, bool strided, unsigned long long* total) {
+    __shared__ unsigned long long block_sum, block_simt;
+    if (threadIdx.x == 0 && threadIdx.y == 0 && threadIdx.z == 0) block_sum = block_simt = 0;
     __syncthreads();
-    const int x = blockIdx.x * blockDim.x + threadIdx.x, y = blockIdx.y * blockDim.y + threadIdx.y,
-              z = blockIdx.z * blockDim.z + threadIdx.z;
-    if (x < g.nx && y < g.ny && z < g.nz)
-        atomicAdd(&block_sum, static_cast<unsigned long long>(iterations_run(pos_to_quat(grid_point(x, y, z, g), f.slice), f)));
+    int x = blockIdx.x * blockDim.x + threadIdx.x, y = blockIdx.y * blockDim.y + threadIdx.y,
+        z = blockIdx.z * blockDim.z + threadIdx.z;
+    if (strided) {
+        const int t = x;
+        x = z;
+        z = t;
+    }
+    int n = 0;
+    if (x < g.nx && y < g.ny && z < g.nz) n = iterations_run(pos_to_quat(grid_point(x, y, z, g), f.slice), f);
+    atomicAdd(&block_sum, static_cast<unsigned long long>(n));
+    int slowest = n;
+    for (int lane = 16; lane > 0; lane /= 2) slowest = max(slowest, __shfl_xor_sync(0xffffffffu, slowest, lane));
+    if ((threadIdx.x & 31) == 0) atomicAdd(&block_simt, 32ull * static_cast<unsigned long long>(slowest));
     __syncthreads();
-    if (threadIdx.x == 0 && threadIdx.y == 0 && threadIdx.z == 0) atomicAdd(total, block_sum);
+    if (threadIdx.x == 0 && threadIdx.y == 0 && threadIdx.z == 0) {
+        atomicAdd(&total[0], block_sum);
+        atomicAdd(&total[1], block_simt);
+    }
 }
 
 struct FrameCount {
     double calls = 0, iterations = 0, pixels = 0;
+    double simt_flops = 0;  // each warp of a 16x16 block at its slowest lane's FLOPs, times 32
     double flops() const {
         return iterations * flops_per_iteration + calls * (flops_per_call + flops_per_step) + pixels * flops_per_pixel;
     }
@@ -172,6 +188,20 @@ FrameCount count_direct_frame(const FrameSettings& s) {
         out.iterations += double(i[k]);
     }
     out.pixels = double(n);
+    // A 16x16 block's warp w holds its rows 2w and 2w + 1 (threads numbered x + 16 y).
+    const int w = s.view.width, h = s.view.height;
+    auto pixel_flops = [&](int x, int row) {
+        if (x >= w || row >= h) return 0.0;
+        const long long k = static_cast<long long>(row) * w + x;
+        return double(i[k]) * flops_per_iteration + double(c[k]) * (flops_per_call + flops_per_step) + flops_per_pixel;
+    };
+    for (int by = 0; by < h; by += 16)
+        for (int bx = 0; bx < w; bx += 16)
+            for (int r = 0; r < 16; r += 2) {
+                double slowest = 0;
+                for (int lane = 0; lane < 32; ++lane) slowest = std::max(slowest, pixel_flops(bx + lane % 16, by + r + lane / 16));
+                out.simt_flops += 32 * slowest;
+            }
     cudaFree(calls);
     cudaFree(its);
     cudaFree(pixels);
@@ -370,16 +400,24 @@ int main(int argc, char** argv) {
         FrameSettings s = hd_frame(true, n);
         s.view.width = s.view.height = 16;  // the frame is not what is timed here
         unsigned long long* total = nullptr;
-        JULIA_CUDA_CHECK(cudaMalloc(&total, 8));
-        JULIA_CUDA_CHECK(cudaMemset(total, 0, 8));
-        volume_iterations<<<dim3((n + 31) / 32, (n + 3) / 4, (n + 1) / 2), dim3(32, 4, 2)>>>(s.fractal, s.grid, total);
-        JULIA_CUDA_CHECK(cudaGetLastError());
-        unsigned long long iterations = 0;
-        JULIA_CUDA_CHECK(cudaMemcpy(&iterations, total, 8, cudaMemcpyDeviceToHost));
+        unsigned long long counts[2][2] = {};
+        JULIA_CUDA_CHECK(cudaMalloc(&total, 16));
+        for (int strided = 0; strided < 2; ++strided) {
+            JULIA_CUDA_CHECK(cudaMemset(total, 0, 16));
+            volume_iterations<<<dim3((n + 31) / 32, (n + 3) / 4, (n + 1) / 2), dim3(32, 4, 2)>>>(s.fractal, s.grid,
+                                                                                               strided, total);
+            JULIA_CUDA_CHECK(cudaGetLastError());
+            JULIA_CUDA_CHECK(cudaMemcpy(counts[strided], total, 16, cudaMemcpyDeviceToHost));
+        }
         cudaFree(total);
+        const unsigned long long iterations = counts[0][0];
         const double voxels = double(n) * n * n;
         const double flops = double(iterations) * flops_per_iteration + voxels * (flops_per_call + 10);
         const double floor_ms = std::max(flops / (tflops * 1e12), 4.0 * voxels / (gbs * 1e9)) * 1e3;
+        double simt_floor_ms[2];
+        for (int strided = 0; strided < 2; ++strided)
+            simt_floor_ms[strided] = double(counts[strided][1]) * flops_per_iteration / (tflops * 1e12) * 1e3 +
+                                     voxels * (flops_per_call + 10) / (tflops * 1e12) * 1e3;
         GpuRenderer gpu;
         double ms[2];
         for (int strided = 0; strided < 2; ++strided) {
@@ -392,12 +430,15 @@ int main(int argc, char** argv) {
                 if (run % 2 == 0) times.push_back(gpu.volume_ms());  // only the case's own iterations
             }
             ms[strided] = median(times);
-            std::printf("%-10s %-10s %10.3f %10.3f %8.2f\n", (std::to_string(n) + "^3").c_str(),
-                        strided ? "strided" : "coalesced", ms[strided], floor_ms, ms[strided] / floor_ms);
+            std::printf("%-10s %-10s %10.3f %10.3f %8.2f   SIMT floor %.3f ms, ratio %.2f\n",
+                        (std::to_string(n) + "^3").c_str(), strided ? "strided" : "coalesced", ms[strided], floor_ms,
+                        ms[strided] / floor_ms, simt_floor_ms[strided], ms[strided] / simt_floor_ms[strided]);
         }
         out["volume"][std::to_string(n)] = {{"coalesced_ms", ms[0]}, {"strided_ms", ms[1]},
                                             {"floor_ms", floor_ms}, {"iterations", double(iterations)},
-                                            {"flops", flops}, {"coalesced_speedup", ms[1] / ms[0]}};
+                                            {"flops", flops}, {"coalesced_speedup", ms[1] / ms[0]},
+                                            {"simt_floor_ms", simt_floor_ms[0]},
+                                            {"simt_floor_strided_ms", simt_floor_ms[1]}};
         std::printf("%-10s coalesced speed-up over strided: %.2fx; %.3g iterations (%.2f per voxel)\n", "",
                     ms[1] / ms[0], double(iterations), double(iterations) / voxels);
     }
@@ -412,6 +453,7 @@ int main(int argc, char** argv) {
         // Volume marching replaces the estimator's iterations by one texture fetch per call.
         const double flops = volume ? count.calls * (flops_per_step + 20) + count.pixels * flops_per_pixel : count.flops();
         const double floor_ms = flops / (tflops * 1e12) * 1e3;
+        const double simt_floor_ms = count.simt_flops / (tflops * 1e12) * 1e3;
         std::uint32_t* pixels = nullptr;
         JULIA_CUDA_CHECK(cudaMalloc(&pixels, 1920 * 1080 * 4));
         // The volume's texture: one more build through a renderer we can reach.
@@ -450,9 +492,12 @@ int main(int argc, char** argv) {
         out[volume ? "frame_volume" : "frame_direct"] = {{"floor_ms", floor_ms}, {"flops", flops},
                                                          {"calls", count.calls}, {"iterations", count.iterations},
                                                          {"times", rows}};
-        if (!volume)
-            std::printf("%-16s %.3g estimator calls, %.3g iterations, %.3g FLOPs per frame\n", "", count.calls,
-                        count.iterations, flops);
+        if (!volume) {
+            out["frame_direct"]["simt_floor_ms"] = simt_floor_ms;
+            std::printf("%-16s %.3g estimator calls, %.3g iterations, %.3g FLOPs per frame; SIMT floor (16x16 "
+                        "blocks, each warp at its slowest pixel) %.3f ms\n",
+                        "", count.calls, count.iterations, flops, simt_floor_ms);
+        }
     }
 
     // ---- frames at several resolutions: direct against volume marching (256^3 and 512^3)
@@ -519,17 +564,18 @@ int main(int argc, char** argv) {
             r.height = c.height;
             for (const auto& [k, v] : c.params) r.params.set(k, v);
             const FrameSettings s = frame_settings(r);
-            gfx::ImageRgba8 a, b;
+            // Pixels, not images: a field case's samples (n³) exceed an image's side limit.
+            std::vector<gfx::Rgba8> a, b;
             nlohmann::json extra;
             if (c.scene == "julia") {
-                a = CpuRenderer().render(s);
-                b = gpu.render_to_image(s);
+                a = CpuRenderer().render(s).pixels();
+                b = gpu.render_to_image(s).pixels();
             } else if (c.scene == "distance") {
                 const float plane = float(r.params.get_double("plane", 0.0)), scale = float(r.params.get_double("scale", 0.5));
                 const int w = s.view.width, h = s.view.height;
-                a = gfx::ImageRgba8(w, h);
-                b = gfx::ImageRgba8(w, h);
-                auto* host = reinterpret_cast<std::uint32_t*>(a.pixels().data());
+                a.resize(std::size_t(w) * h);
+                b.resize(std::size_t(w) * h);
+                auto* host = reinterpret_cast<std::uint32_t*>(a.data());
                 for (int row = 0; row < h; ++row)
                     for (int x = 0; x < w; ++x)
                         host[row * w + x] = pack_rgba8(distance_pixel(s.fractal, x, row, w, h, plane, scale));
@@ -537,7 +583,7 @@ int main(int argc, char** argv) {
                 JULIA_CUDA_CHECK(cudaMalloc(&dev, std::size_t(w) * h * 4));
                 distance_scene_kernel<<<dim3((w + 15) / 16, (h + 15) / 16), dim3(16, 16)>>>(s.fractal, w, h, plane, scale, dev);
                 JULIA_CUDA_CHECK(cudaGetLastError());
-                JULIA_CUDA_CHECK(cudaMemcpy(b.pixels().data(), dev, std::size_t(w) * h * 4, cudaMemcpyDeviceToHost));
+                JULIA_CUDA_CHECK(cudaMemcpy(b.data(), dev, std::size_t(w) * h * 4, cudaMemcpyDeviceToHost));
                 JULIA_CUDA_CHECK(cudaFree(dev));
             } else if (c.scene == "field") {
                 const VolumeGrid& g = s.grid;
@@ -554,8 +600,8 @@ int main(int argc, char** argv) {
                 JULIA_CUDA_CHECK(cudaFree(dev));
                 double worst_abs = 0, worst_rel = 0;
                 long long differ = 0, unwritten = 0;
-                a = gfx::ImageRgba8(int(count), 1);
-                b = gfx::ImageRgba8(int(count), 1);
+                a.resize(count);
+                b.resize(count);
                 for (std::size_t i = 0; i < count; ++i) {
                     if (got[i] != got[i]) ++unwritten;
                     const double d = std::fabs(double(got[i]) - double(host[i]));
@@ -564,8 +610,8 @@ int main(int argc, char** argv) {
                     if (host[i] != 0) worst_rel = std::max(worst_rel, d / std::fabs(double(host[i])));
                     const float scale = float(r.params.get_double("scale", 0.5));
                     const Vec3 p = distance_colour(host[i], scale), q = distance_colour(got[i], scale);
-                    a.pixels()[i] = {std::uint8_t(to_unorm8(p.x)), std::uint8_t(to_unorm8(p.y)), std::uint8_t(to_unorm8(p.z)), 255};
-                    b.pixels()[i] = {std::uint8_t(to_unorm8(q.x)), std::uint8_t(to_unorm8(q.y)), std::uint8_t(to_unorm8(q.z)), 255};
+                    a[i] = {std::uint8_t(to_unorm8(p.x)), std::uint8_t(to_unorm8(p.y)), std::uint8_t(to_unorm8(p.z)), 255};
+                    b[i] = {std::uint8_t(to_unorm8(q.x)), std::uint8_t(to_unorm8(q.y)), std::uint8_t(to_unorm8(q.z)), 255};
                 }
                 extra = {{"samples", double(count)}, {"samples_differ", double(differ)}, {"unwritten", double(unwritten)},
                          {"max_abs", worst_abs}, {"max_rel", worst_rel}};
@@ -577,8 +623,8 @@ int main(int argc, char** argv) {
             int worst = 0;
             long long over = 0, differ = 0;
             double sum = 0;
-            for (std::size_t i = 0; i < a.pixels().size(); ++i) {
-                const gfx::Rgba8 &p = a.pixels()[i], &q = b.pixels()[i];
+            for (std::size_t i = 0; i < a.size(); ++i) {
+                const gfx::Rgba8 &p = a[i], &q = b[i];
                 const int dr = std::abs(p.r - q.r), dg = std::abs(p.g - q.g), db = std::abs(p.b - q.b);
                 const int d = std::max({dr, dg, db});
                 worst = std::max(worst, d);
@@ -586,7 +632,7 @@ int main(int argc, char** argv) {
                 differ += d > 0;
                 if (d > c.tolerance.tolerance) ++over;
             }
-            const double px = double(a.pixels().size());
+            const double px = double(a.size());
             const double share = double(over) / px, mean = sum / (3 * px);
             const bool ok = share <= c.tolerance.max_fail_share;
             all_ok = all_ok && ok;

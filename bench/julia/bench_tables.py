@@ -3,12 +3,14 @@
 # bench/julia/README.md:  python3 bench/julia/bench_tables.py OUT/bench.json
 import json,sys
 j=json.loads(open(sys.argv[1]).read())
+# The SIMT floor (each warp at its slowest lane) is in runs from 2026-12-21 on.
+simt = lambda v: v.get('simt_floor_ms', float('nan'))
 print(f"Device: {j['device']}, {j['sms']} SMs; measured FP32 FMA {j['fp32_tflops']:.1f} TFLOP/s, device-to-device copy {j['bandwidth_gbs']:.0f} GB/s (read + write).\n")
-print("| volume | coalesced ms | strided ms | speed-up | floor ms | coalesced / floor | iterations per voxel | achieved TFLOP/s | write GB/s |")
-print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+print("| volume | coalesced ms | strided ms | speed-up | floor ms | coalesced / floor | SIMT floor ms | coalesced / SIMT floor | iterations per voxel | achieved TFLOP/s | write GB/s |")
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
 for n,v in sorted(j['volume'].items(), key=lambda kv:int(kv[0])):
     vox=int(n)**3
-    print(f"| {n}³ | {v['coalesced_ms']:.3f} | {v['strided_ms']:.3f} | {v['coalesced_speedup']:.2f}x | {v['floor_ms']:.3f} | {v['coalesced_ms']/v['floor_ms']:.2f} | {v['iterations']/vox:.2f} | {v['flops']/v['coalesced_ms']/1e9:.1f} | {4*vox/v['coalesced_ms']/1e6:.0f} |")
+    print(f"| {n}³ | {v['coalesced_ms']:.3f} | {v['strided_ms']:.3f} | {v['coalesced_speedup']:.2f}x | {v['floor_ms']:.3f} | {v['coalesced_ms']/v['floor_ms']:.2f} | {simt(v):.3f} | {v['coalesced_ms']/simt(v):.2f} | {v['iterations']/vox:.2f} | {v['flops']/v['coalesced_ms']/1e9:.1f} | {4*vox/v['coalesced_ms']/1e6:.0f} |")
 print()
 print("| frame | march | ms | FLOP floor ms | ms / floor | ns per pixel | field calls per pixel | iterations per call |")
 print("|---|---|---:|---:|---:|---:|---:|---:|")
@@ -20,7 +22,7 @@ for size,d in j.get('frames',{}).items():
 print()
 for k in ('frame_direct','frame_volume'):
     if k in j:
-        print(k, ', '.join(f"{t['block']}: {t['ms']:.3f} ms" for t in j[k]['times']), f"(floor {j[k]['floor_ms']:.3f} ms)")
+        print(k, ', '.join(f"{t['block']}: {t['ms']:.3f} ms" for t in j[k]['times']), f"(floor {j[k]['floor_ms']:.3f} ms" + (f", SIMT floor {j[k]['simt_floor_ms']:.3f} ms)" if 'simt_floor_ms' in j[k] else ")"))
 print()
 print("| case | scene | max | mean | share differing | share over tol | ok |")
 print("|---|---|---:|---:|---:|---:|---|")

@@ -14,6 +14,9 @@ OUT=${OUT:-/tmp/julia-out}
 mkdir -p "$OUT" /tmp/jp
 exec > >(tee -a "$OUT/log.txt") 2>&1
 tar -xJf "$pack" -C /tmp/jp
+# An optional second pack (rebuilt binaries only) laid over the first: a call
+# carries 64 MiB at most, and the libraries rarely change.
+[ -n "${JULIA_OVERLAY:-}" ] && tar -xJf "$JULIA_OVERLAY" -C /tmp/jp
 want() { [[ " $steps " == *" $1 "* ]]; }
 step() { echo; echo "=== $* ($(date -u +%H:%M:%S))"; }
 
@@ -40,6 +43,7 @@ fi
 # The binaries read lab.toml where they were built.
 manifest=$(cat /tmp/jp/manifest_path.txt)
 mkdir -p "$(dirname "$manifest")" && cp /tmp/jp/lab.toml "$manifest"
+[ -f /tmp/jp/hidden.toml ] && cp /tmp/jp/hidden.toml "$(dirname "$manifest")/"
 bin=/tmp/jp/bin
 
 if want bench; then
@@ -69,6 +73,15 @@ if want student; then
         echo "student $mode rc ${PIPESTATUS[0]}"
     done
 fi
+if want ncu && command -v ncu > /dev/null; then
+    # Where the volume and direct-march kernels' time goes (not in the default
+    # steps: profiling replays each kernel many times).
+    step "ncu: the volume kernel at 256^3 and 512^3, the direct march"
+    timeout 300 ncu --kernel-name-base function --kernel-name regex:"${JULIA_NCU_KERNELS:-^(volume_kernel|volume_strided_kernel|direct_kernel)$}" \
+        --launch-count 5 --section SpeedOfLight --section ComputeWorkloadAnalysis --section Occupancy \
+        --section WarpStateStats --section InstructionStats "${run[@]}" $bin/bench-julia --quick > "$OUT/ncu.txt" 2>&1
+    echo "ncu rc $?"; grep -E "^  [a-z_]+\(|Duration|Compute \(SM\)|Active Threads|highest-utilized" "$OUT/ncu.txt"
+fi
 if want sanitize && command -v compute-sanitizer > /dev/null; then
     for tool in memcheck initcheck; do
         for mode in direct volume; do
@@ -85,15 +98,26 @@ if want sweep; then
     cp /tmp/sweep/sweep.* "$OUT"/ 2>/dev/null
 fi
 if want interop; then
-    step "CUDA-OpenGL window under Xvfb, NVIDIA GLX"
-    export __GLX_VENDOR_LIBRARY_NAME=nvidia XKB_CONFIG_ROOT=/tmp/jp/share/xkb
+    # JULIA_GLX_VENDORS: the client-side GLX libraries to try (nvidia: the GPU's;
+    # mesa: Xvfb's own, a control that the server side works). JULIA_XVFB_ARGS:
+    # extra Xvfb flags (+iglx allows indirect GLX, off by default since 1.17).
+    export XKB_CONFIG_ROOT=/tmp/jp/share/xkb
     [ -x /usr/bin/xkbcomp ] || cp $bin/xkbcomp /usr/bin/xkbcomp
-    mkdir -p /tmp/.X11-unix
-    "${run[@]}" $bin/Xvfb :57 -screen 0 640x480x24 -fp built-ins -xkbdir /tmp/jp/share/xkb +extension GLX > /tmp/xvfb.log 2>&1 &
-    xpid=$!
-    sleep 3
-    echo "--- Xvfb log"; cat /tmp/xvfb.log
-    DISPLAY=:57 timeout 60 "${run[@]}" $bin/bench-julia --interop; echo "interop rc $?"
-    kill $xpid
+    mkdir -p /usr/lib/x86_64-linux-gnu/dri /tmp/.X11-unix
+    [ -e /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so ] || cp /tmp/jp/dri/swrast_dri.so /usr/lib/x86_64-linux-gnu/dri/
+    export LIBGL_DRIVERS_PATH=/tmp/jp/dri
+    for xargs in "" ${JULIA_XVFB_ARGS:-}; do
+        for vendor in ${JULIA_GLX_VENDORS:-nvidia}; do
+            step "CUDA-OpenGL window under Xvfb ${xargs:-(default)}, GLX vendor $vendor"
+            "${run[@]}" $bin/Xvfb :57 -screen 0 640x480x24 -fp built-ins -xkbdir /tmp/jp/share/xkb +extension GLX \
+                $xargs > /tmp/xvfb.log 2>&1 &
+            xpid=$!
+            sleep 3
+            DISPLAY=:57 __GLX_VENDOR_LIBRARY_NAME=$vendor timeout 60 "${run[@]}" $bin/bench-julia --interop 2>&1 | tail -15
+            echo "interop rc ${PIPESTATUS[0]}"
+            echo "--- Xvfb log"; grep -v drirc /tmp/xvfb.log | tail -5
+            kill $xpid; wait $xpid 2>/dev/null
+        done
+    done
 fi
 step done

@@ -33,18 +33,25 @@ struct BufferGl {
     }
 };
 
+// GLFW's last complaint, for the message when no window opens (no GLX, no visual).
+std::string glfw_error;
+void on_glfw_error(int code, const char* description) {
+    glfw_error = std::string(description ? description : "?") + " (GLFW error " + std::to_string(code) + ")";
+}
+
 // One window, one PBO registered with CUDA, one texture the PBO is copied into.
 class InteropWindow {
   public:
     InteropWindow(int width, int height, const std::string& title) : width_(width), height_(height) {
-        if (!glfwInit()) throw gfx::InputError("--window: no display (GLFW could not initialise)");
+        glfwSetErrorCallback(on_glfw_error);
+        if (!glfwInit()) throw gfx::InputError("--window: no display (GLFW could not initialise): " + glfw_error);
         glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
         glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
         glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
         window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
         if (!window_) {
             glfwTerminate();
-            throw gfx::InputError("--window: could not open an OpenGL 2.1 window");
+            throw gfx::InputError("--window: could not open an OpenGL 2.1 window: " + glfw_error);
         }
         glfwMakeContextCurrent(window_);
         glfwSwapInterval(0);
