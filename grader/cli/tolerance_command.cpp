@@ -400,6 +400,8 @@ int tolerance_command(const CommonOptions& c, const ToleranceOptions& t) {
         o.work_root / "tolerance" /
         sha256_hex(o.labs_root.string() + "\n" + o.solutions_root.string() + "\n" + t.lab)
             .substr(0, 12);
+    // Two runs on one lab take turns: they would share (and clear) its renders.
+    WorkFolderLock run_lock(root / "run.lock", "measuring the tolerances of " + t.lab);
     for (Variant& v : variants) {
         if (!c.quiet) std::cerr << "tolerance: building " << v.name << "\n";
         build_variant(o, t.lab, root, framework, v);
