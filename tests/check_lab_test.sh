@@ -23,6 +23,7 @@ check() {  # check [FLAGS...]: check-lab on the copy; its output in $tmp/log, it
 }
 check "${binaries[@]}"; rc=$?
 [[ $rc == 0 ]] || { cat "$tmp/log"; fail "control: check-lab on the lab without a fault exited $rc"; }
+! grep -q "notice:" "$tmp/log" || { cat "$tmp/log"; fail "control: a notice on the lab without a fault"; }
 check --student-binary "$student"; rc=$?
 [[ $rc == 0 ]] || { cat "$tmp/log"; fail "control: check-lab without a solution, with the goldens, exited $rc"; }
 [[ $fault == none ]] && { echo "ok: the broken lab without a fault passes check-lab"; exit 0; }
@@ -41,6 +42,9 @@ missing_reference)
 unknown_key)
     sed -i 's/^format = "pfm"/format = "pfm"\ntolerence = 1/' "$toml"
     want_rc=2 ;;
+stubs_pass)  # level 0: the stub's neutral 0 is the solution's image too; a notice, not a failure
+    printf '\n[[case]]\nname = "broken.flat.black"\nscene = "flat"\nsize = [4, 4]\nparams = { level = 0.0 }\ntodo = ["broken.flat"]\n' >>"$toml"
+    want_rc=0 ;;
 *) fail "unknown fault $fault" ;;
 esac
 declare -A expected=(
@@ -52,6 +56,7 @@ declare -A expected=(
     [undeclared_param]="case broken.flat.grey: param levl is not declared by scene flat"
     [missing_reference]="case broken.float.ramp: no reference image .*broken.float.ramp.pfm"
     [unknown_key]="lab.toml:[0-9]+: case broken.float.ramp: unknown key .tolerence."
+    [stubs_pass]="notice: .*lab.toml:[0-9]+: case broken.flat.black: the stubs pass it"
 )
 check "${flags[@]}"; rc=$?
 [[ $rc == "$want_rc" ]] || { cat "$tmp/log"; fail "check-lab exited $rc with fault $fault, expected $want_rc"; }

@@ -5,10 +5,12 @@
 // on the CPU); every other case keeps both.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
 
 #include <gfx/manifest.h>
 
@@ -81,4 +83,32 @@ TEST_CASE("grade: a GPU run has no address-space limit, every other run has one"
     }
     std::error_code ignored;
     fs::remove_all(dir, ignored);
+}
+
+TEST_CASE("grade: image_passes is score_case's verdict, without its maps", "[grade]") {
+    // The stubs' image of a case is judged by image_passes (stubs_pass), the
+    // student's by score_case: the same tolerances must give the same verdict.
+    char dir_template[] = "/tmp/gfx-grade-pass-XXXXXX";
+    REQUIRE(::mkdtemp(dir_template) != nullptr);
+    const fs::path dir = dir_template;
+    gfx::CaseSpec spec = case_with({});
+    spec.format = "png";
+    spec.tolerance.tolerance = 2;  // 8-bit steps
+    gfx::grade::GradedImage reference{gfx::ImageRgbF(4, 4, {0.5f, 0.5f, 0.5f}), {}};
+    const auto with_pixel = [&](float value) {
+        gfx::grade::GradedImage image = reference;
+        image.rgb.at(1, 2).g = value;
+        return image;
+    };
+    for (const auto& [image, passes] : {std::pair{with_pixel(0.5f), true}, std::pair{with_pixel(0.5f + 1.0f / 255), true},
+                                        std::pair{with_pixel(0.5f + 3.0f / 255), false}, std::pair{with_pixel(NAN), false}}) {
+        gfx::grade::CaseResult scored;
+        gfx::grade::score_case(spec, image, reference, dir, "", scored);
+        INFO(scored.message);
+        CHECK((scored.verdict == gfx::grade::Verdict::passed) == passes);
+        CHECK(gfx::grade::image_passes(spec, image, reference) == passes);
+    }
+    // An image of another size never passes (no comparison is made).
+    CHECK_FALSE(gfx::grade::image_passes(spec, {gfx::ImageRgbF(4, 3, {0.5f, 0.5f, 0.5f}), {}}, reference));
+    fs::remove_all(dir);
 }

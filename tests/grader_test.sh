@@ -28,14 +28,43 @@ r, labs = json.load(open(sys.argv[1])), pathlib.Path(sys.argv[2])
 given = {c["name"] for t in [*labs.glob("*/lab.toml"), *labs.glob("*/hidden.toml")]
          for c in tomllib.loads(t.read_text()).get("case", []) if c.get("todo") == []}
 cs = [c for l in r["labs"] for c in l["cases"]]
-# A stub whose neutral output already equals the reference is graded on the
-# image ("stub marker left in", issue #10): such a case needs no student code
-# (listed, for the lab's author to strengthen).
-weak = [c["name"] for c in cs if c["verdict"] == "passed" and "stub marker left in" in c["message"]]
-if weak: print("cases the stubs pass (they need no student code):", " ".join(weak))
-bad = [(c["name"], c["verdict"], c["points"]) for c in cs if c["name"] not in weak
+bad = [(c["name"], c["verdict"], c["points"]) for c in cs
        if (c["verdict"], c["points"] == 0) != (("passed", False) if c["name"] in given else ("not attempted", True))]
 assert cs and not bad, bad
+PY
+}
+
+# The fixture untouched_stubs (issue 10): the labs' stubs, every student file
+# with one cosmetic change (a comment line at its end), so that "the file
+# differs from the stub" holds everywhere. Made from labs/ when the test runs,
+# so that it never drifts from the stubs it stands for.
+untouched_stubs() {  # untouched_stubs LABS_ROOT OUT_DIR
+    python3 - "$1" "$2" <<'PY'
+import pathlib, sys, tomllib
+labs, out = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
+for toml in sorted(labs.glob("*/lab.toml")):
+    for name in tomllib.loads(toml.read_text())["student_files"]:
+        to = out / toml.parent.name / name
+        to.parent.mkdir(parents=True, exist_ok=True)
+        to.write_text((toml.parent / name).read_text() + "\n// untouched_stubs: one cosmetic change\n")
+PY
+}
+
+# The control of untouched_stubs: the cases its report says the stubs pass
+# would have scored without the mend, their image alone being within the
+# case's tolerance at every pixel; there are some (17 cases of 6 labs when
+# this was written).
+stubs_pass_control() {  # stubs_pass_control REPORT_JSON
+    python3 - "$1" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+cs = [c for l in r["labs"] for c in l["cases"]]
+weak = [c for c in cs if "equals what the untouched stubs draw" in c["message"]]
+print(f"cases the stubs pass ({len(weak)}, not attempted while a stub is reached):", " ".join(c["name"] for c in weak))
+assert weak, "no case that the stubs pass: the mend is not exercised here"
+bad = [(c["name"], c["metrics"], c["tolerance"]) for c in weak if not c["metrics"] or
+       c["metrics"]["nonfinite_pixels"] != 0 or c["metrics"]["max_error"] > c["tolerance"]]
+assert not bad, f"not within tolerance on the image alone: {bad}"
 PY
 }
 
@@ -242,9 +271,11 @@ bad_input)
     [[ $? == 2 ]] && grep -q "cuda" "$tmp/log" || fail "a bad --cuda not refused"
     ;;
 labs_not_attempted)
-    "$grader" grade "$src/labs" --work "$work" "${unsandboxed[@]}" --out "$tmp/out" >"$tmp/log" 2>&1
-    rc=$?; [[ $rc == 1 ]] || { tail -40 "$tmp/log"; fail "grading labs/ exited $rc, expected 1"; }
+    untouched_stubs "$src/labs" "$tmp/untouched_stubs" || fail "could not make the untouched_stubs fixture"
+    "$grader" grade "$tmp/untouched_stubs" --work "$work" "${unsandboxed[@]}" --out "$tmp/out" >"$tmp/log" 2>&1
+    rc=$?; [[ $rc == 1 ]] || { tail -40 "$tmp/log"; fail "grading the stubs exited $rc, expected 1"; }
     stubs_verdicts "$tmp/out/report.json" "$src/labs" || fail "a stub was not 'not attempted' (or a given case did not pass)"
+    stubs_pass_control "$tmp/out/report.json" || fail "the control of untouched_stubs"
     # The stubs' build compiled their student files alone: the labs' given
     # code comes from the grader's one build of it (work/given/).
     objs=$(find "$work/submissions" -path '*/given-*' -name '*.o' -newer "$tmp" | head -3)

@@ -8,6 +8,12 @@
 //     a key of another mode);
 //   - with the stubs (the student variant): it must reach exactly the stubs
 //     the case's `todo` lists;
+//   - and, as a notice that fails nothing, a case whose `todo` is not empty
+//     and that the stubs pass (their image within its tolerance of the
+//     solution's, or of the golden image where the case ran at its own
+//     size): its image proves no work, so the grader gives it "not attempted"
+//     while a stub is reached (grade.h, stubs_pass), and its author may want
+//     one that the stubs fail;
 // and every case's scene must exist and declare its params, every asset its
 // scene uses (an `assets/...` path in Scene::uses) must exist, and where
 // there are no solutions (a student release) every case with a golden image
@@ -37,9 +43,14 @@ namespace {
 struct Findings {
     std::mutex mutex;
     std::vector<std::string> lines;
+    std::vector<std::string> notices;  // the cases the stubs pass: reported, failing nothing
     void add(const std::string& line) {
         std::lock_guard lock(mutex);
         lines.push_back(line);
+    }
+    void notice(const std::string& line) {
+        std::lock_guard lock(mutex);
+        notices.push_back(line);
     }
 };
 
@@ -52,7 +63,9 @@ struct LabRun {
     bool wrote = false;
 };
 
-LabRun run_lab(const fs::path& binary, const std::vector<std::string>& args, const fs::path& out, double timeout) {
+// `out` is removed after the run unless `keep`.
+LabRun run_lab(const fs::path& binary, const std::vector<std::string>& args, const fs::path& out, double timeout,
+               bool keep = false) {
     std::vector<std::string> argv{binary.string()};
     argv.insert(argv.end(), args.begin(), args.end());
     if (!out.empty()) argv.insert(argv.end(), {"--out", out.string()});
@@ -67,7 +80,7 @@ LabRun run_lab(const fs::path& binary, const std::vector<std::string>& args, con
     }
     std::error_code ec;
     r.wrote = !out.empty() && fs::exists(out, ec);
-    if (r.wrote) fs::remove(out, ec);
+    if (r.wrote && !keep) fs::remove(out, ec);
     return r;
 }
 
@@ -171,6 +184,22 @@ void check_student_run(const CaseSpec& c, const LabRun& r, bool unread_too, Find
             f.add(fmt::format("{}: case {}: param {} is read by no scene code (it changes nothing)", c.source, c.name, key));
 }
 
+// The notice of a case that the stubs pass (see the top of this file): `stub_image`
+// against `reference`, the solution's image at the same flags or the golden one.
+void check_stubs_pass(const CaseSpec& c, const fs::path& stub_image, const fs::path& reference, Findings& f) {
+    std::error_code ec;
+    if (c.todo.empty() || !fs::exists(stub_image, ec) || !fs::exists(reference, ec)) return;
+    try {
+        if (!image_passes(c, load_graded_image(stub_image), load_graded_image(reference))) return;
+    } catch (const std::exception&) {
+        return;  // an unreadable image: check_student_run's concern
+    }
+    f.notice(fmt::format("{}: case {}: the stubs pass it (their untouched output is within its tolerance of the "
+                         "reference): its image proves no work, so it is \"not attempted\" while a stub is "
+                         "reached; a case that the stubs fail would test the task",
+                         c.source, c.name));
+}
+
 }  // namespace
 
 int check_lab_command(const CommonOptions& c, const CheckLabOptions& k) {
@@ -198,20 +227,29 @@ int check_lab_command(const CommonOptions& c, const CheckLabOptions& k) {
         const json* scene = check_statically(o, k.lab, cs, list["scenes"], solutions, f);
         if (!scene) return;
         const auto args = scaled_arguments(cs, *scene, k.max_side);
-        const fs::path out = scratch / (cs.name + "." + cs.format);
+        const fs::path out = scratch / (cs.name + ".solution." + cs.format);
+        const fs::path stub_out = scratch / (cs.name + ".stubs." + cs.format);
         const double timeout = std::max(60.0, cs.timeout_s * 3);
-        if (!bin.solution.empty()) check_solution_run(cs, run_lab(bin.solution, args, out, timeout), f);
-        if (!bin.student.empty()) check_student_run(cs, run_lab(bin.student, args, out, timeout), bin.solution.empty(), f);
+        if (!bin.solution.empty()) check_solution_run(cs, run_lab(bin.solution, args, out, timeout, true), f);
+        if (bin.student.empty()) return;
+        check_student_run(cs, run_lab(bin.student, args, stub_out, timeout, true), bin.solution.empty(), f);
+        // Without a solution, the golden image where the case ran at its own size.
+        const fs::path golden = o.references_root / k.lab / (cs.name + "." + cs.format);
+        if (!bin.solution.empty()) check_stubs_pass(cs, stub_out, out, f);
+        else if (args == scaled_arguments(cs, *scene, 0)) check_stubs_pass(cs, stub_out, golden, f);
     });
     fs::remove_all(scratch, ec);
     std::sort(f.lines.begin(), f.lines.end());
     for (const std::string& line : f.lines) std::cout << "check-lab: " << line << "\n";
+    std::sort(f.notices.begin(), f.notices.end());
+    for (const std::string& line : f.notices) std::cout << "check-lab: notice: " << line << "\n";
     const auto hidden = std::count_if(m.cases.begin(), m.cases.end(), [](const CaseSpec& s) { return s.hidden; });
     std::cout << fmt::format("check-lab {}: solution {}; stubs {}\n", k.lab,
                              bin.solution.empty() ? "none (no solutions/)" : bin.solution.string(),
                              bin.student.empty() ? "not run (no lab-" + k.lab + " binary; --student-binary)" : bin.student.string());
-    std::cout << fmt::format("check-lab {}: {} cases ({} hidden): {}\n", k.lab, m.cases.size(), hidden,
-                             f.lines.empty() ? "ok" : std::to_string(f.lines.size()) + " problem(s)");
+    std::cout << fmt::format("check-lab {}: {} cases ({} hidden): {}{}\n", k.lab, m.cases.size(), hidden,
+                             f.lines.empty() ? "ok" : std::to_string(f.lines.size()) + " problem(s)",
+                             f.notices.empty() ? "" : fmt::format("; {} case(s) the stubs pass (notices)", f.notices.size()));
     return f.lines.empty() ? 0 : 1;
 }
 

@@ -258,6 +258,34 @@ bool run_student(const GradeOptions& o, const CaseSpec& spec, const fs::path& st
     return true;
 }
 
+// A run that reached a stub and whose image passes. Where the labs' own
+// stubs pass the case too (their neutral output is its reference), the image
+// proves nothing: "not attempted", whatever the file looks like (a cosmetic
+// change to the stub, a renamed marker: any stub reached counts). Elsewhere
+// the image proves the work: passed, with a note about the marker left in.
+void judge_passing_stub_run(const GradeOptions& o, const CaseSpec& spec, const GradedImage& reference,
+                            const std::string& stubs, CaseResult& out) {
+    bool stubs_draw_it = false;
+    try {
+        stubs_draw_it = stubs_pass(o, out.lab, spec, reference);
+    } catch (const std::exception& e) {
+        out.verdict = Verdict::grader_error;
+        out.points = 0;
+        out.message = std::string("cannot tell whether the labs' stubs pass this case: ") + e.what();
+        return;
+    }
+    if (!stubs_draw_it) {
+        out.message = "ok; stub marker left in: " + stubs + " reached (remove the GFX_TODO line)";
+        return;
+    }
+    out.verdict = Verdict::not_attempted;
+    out.points = 0;
+    out.message = "exit code 3: a GFX_TODO stub was reached (" + stubs +
+                  "); this case's reference equals what the untouched stubs draw, so its image proves nothing "
+                  "and it counts only once the stub is replaced (once the function is done, remove the "
+                  "GFX_TODO line)";
+}
+
 }  // namespace
 
 void run_case(const GradeOptions& o, const CaseSpec& spec, const fs::path& student_binary,
@@ -290,7 +318,7 @@ void run_case(const GradeOptions& o, const CaseSpec& spec, const fs::path& stude
     // the image, and said so; a stub that shows in the image is "not attempted".
     const std::string stubs = out.todos.empty() ? std::string("GFX_TODO") : fmt::format("{}", fmt::join(out.todos, ", "));
     if (out.verdict == Verdict::passed) {
-        out.message = "ok; stub marker left in: " + stubs + " reached (remove the GFX_TODO line)";
+        judge_passing_stub_run(o, spec, ref.image, stubs, out);
     } else {
         out.verdict = Verdict::not_attempted;
         out.points = 0;

@@ -536,6 +536,23 @@ fs::path build_solutions(const GradeOptions& o, const std::vector<std::string>& 
     return dir / "build" / "bin";
 }
 
+fs::path build_stubs(const GradeOptions& o, const std::string& lab) {
+    const SharedBuild shared = shared_build(o);
+    std::lock_guard lock(build_mutex());
+    static std::set<std::string> built;  // shared build + lab: once per run
+    const fs::path binary = shared.build / "bin" / ("lab-" + lab);
+    const std::string key = shared.build.string() + "\n" + lab;
+    if (built.count(key)) return binary;
+    // The shared build's own lock: no other grader reconfigures it meanwhile.
+    WorkFolderLock folder_lock(shared.build.parent_path().string() + ".lock", "building the labs' stubs");
+    ProcessResult b = run_process({"cmake", "--build", shared.build.string(), "-j", one_time_build_jobs(), "--target", "lab-" + lab}, {}, 1800);
+    std::error_code ec;
+    if (b.exit_code != 0 || !fs::exists(binary, ec))
+        throw GraderFault("building the stubs of " + lab + " failed:\n" + tail(b.output, 4000));
+    built.insert(key);
+    return binary;
+}
+
 double render_reference(const GradeOptions& o, const fs::path& binary, const CaseSpec& spec, const fs::path& out_file) {
     // The solution runs in the same sandbox as the students' code, so that
     // the two run times in a report are measured alike.

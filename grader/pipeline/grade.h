@@ -91,6 +91,12 @@ SubmissionResult grade_submission(const GradeOptions& options, const std::filesy
 // returns the folder of their binaries; throws GraderFault when the build fails.
 std::filesystem::path build_solutions(const GradeOptions& options, const std::vector<std::string>& labs);
 
+// The labs' own stubs as a submission's build makes them: lab-<lab> of the
+// submissions' shared build (whose copies of the student files are the labs'
+// stubs), built there once per labs root (trusted, like the solutions) and
+// kept up to date by ninja. Throws GraderFault when the build fails.
+std::filesystem::path build_stubs(const GradeOptions& options, const std::string& lab);
+
 // Runs one case of a solution binary into `out_file`; returns its wall time.
 // Throws GraderFault when the solution fails (a broken reference is a bug).
 double render_reference(const GradeOptions& options, const std::filesystem::path& binary,
@@ -114,6 +120,19 @@ struct GradedImage {
 // Reads `path` (throws InputError naming the file's problem). Check its
 // header's size first (read_image_info): a small file can declare a huge image.
 GradedImage load_graded_image(const std::filesystem::path& path);
+
+// Whether the labs' untouched stubs pass `spec`: their image, rendered once
+// per stub binary and case (cached in WORK/stub-cache like the references),
+// passes against `reference` by the case's tolerances. On such a case the
+// image proves no work: a run that reaches a stub there is "not attempted"
+// (run_case). A stub run that writes no image of the reference's size does
+// not pass. Throws GraderFault when the stubs do not build.
+bool stubs_pass(const GradeOptions& options, const std::string& lab, const CaseSpec& spec,
+                const GradedImage& reference);
+
+// Whether `image` passes against `reference` by the case's tolerances:
+// score_case's verdict, without its maps.
+bool image_passes(const CaseSpec& spec, const GradedImage& image, const GradedImage& reference);
 
 // Compares, writes the heat map into case_dir, sets verdict, points, message.
 void score_case(const CaseSpec& spec, const GradedImage& student, const GradedImage& reference,

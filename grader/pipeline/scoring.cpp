@@ -84,23 +84,20 @@ std::string window_pixel(int x, int row, int height) {
     return fmt::format("({}, {}) [row {}]", x, height - 1 - row, row);
 }
 
-void score_case(const CaseSpec& spec, const GradedImage& student, const GradedImage& reference,
-                const fs::path& case_dir, const std::string& rel, CaseResult& out) {
+namespace {
+
+CompareOptions compare_options(const CaseSpec& spec, const GradedImage& student, const GradedImage& reference) {
     CompareOptions options;
     options.hdr = spec.format != "png";
     options.tolerance = spec.tolerance.tolerance;
-    options.keep_error_map = true;  // the graded quantity, the first map
     options.student_alpha = student.alpha;
     options.reference_alpha = reference.alpha;
-    Comparison cmp = compare(student.rgb, reference.rgb, options);
-    if (!options.hdr) classify_wrong_pixels(student.rgb, reference.rgb, cmp.error_map, options.tolerance, cmp.metrics);
-    const Metrics& m = cmp.metrics;
-    out.metrics = m;
-    out.tolerance = options.tolerance;
-    write_maps(cmp, student.rgb, reference.rgb, options.hdr, options.tolerance, case_dir, rel, out);
+    return options;
+}
 
+// Why an image with the metrics `m` fails the tolerances `t` (none: it passes).
+std::vector<std::string> failing_reasons(const Tolerance& t, const Metrics& m) {
     std::vector<std::string> reasons;
-    const Tolerance& t = spec.tolerance;
     if (m.nonfinite_pixels > 0) reasons.push_back(fmt::format("{} pixel(s) are NaN or Inf", m.nonfinite_pixels));
     if (m.alpha_pixels > 0)
         reasons.push_back(fmt::format("alpha differs from the reference's at {} pixel(s)", m.alpha_pixels));
@@ -115,7 +112,34 @@ void score_case(const CaseSpec& spec, const GradedImage& student, const GradedIm
     if (t.min_ssim && !(m.ssim >= *t.min_ssim)) reasons.push_back(fmt::format("SSIM {:.4f} under {:.4f}", m.ssim, *t.min_ssim));
     if (t.max_flip_mean && !(m.flip_mean <= *t.max_flip_mean))
         reasons.push_back(fmt::format("mean FLIP {:.4f} over {:.4f}", m.flip_mean, *t.max_flip_mean));
+    return reasons;
+}
 
+}  // namespace
+
+bool image_passes(const CaseSpec& spec, const GradedImage& image, const GradedImage& reference) {
+    if (image.rgb.width() != reference.rgb.width() || image.rgb.height() != reference.rgb.height()) return false;
+    CompareOptions options = compare_options(spec, image, reference);
+    options.keep_error_map = options.keep_flip_map = false;  // the verdict alone
+    options.compute_flip = spec.tolerance.max_flip_mean.has_value();
+    options.compute_ssim = spec.tolerance.min_ssim.has_value();
+    const Comparison cmp = compare(image.rgb, reference.rgb, options);
+    return failing_reasons(spec.tolerance, cmp.metrics).empty();
+}
+
+void score_case(const CaseSpec& spec, const GradedImage& student, const GradedImage& reference,
+                const fs::path& case_dir, const std::string& rel, CaseResult& out) {
+    CompareOptions options = compare_options(spec, student, reference);
+    options.keep_error_map = true;  // the graded quantity, the first map
+    Comparison cmp = compare(student.rgb, reference.rgb, options);
+    if (!options.hdr) classify_wrong_pixels(student.rgb, reference.rgb, cmp.error_map, options.tolerance, cmp.metrics);
+    const Metrics& m = cmp.metrics;
+    out.metrics = m;
+    out.tolerance = options.tolerance;
+    write_maps(cmp, student.rgb, reference.rgb, options.hdr, options.tolerance, case_dir, rel, out);
+
+    const Tolerance& t = spec.tolerance;
+    const std::vector<std::string> reasons = failing_reasons(t, m);
     if (reasons.empty()) {
         out.verdict = Verdict::passed;
         out.points = spec.points;

@@ -44,8 +44,11 @@ gfx::Frame render_flat(const gfx::RenderRequest& r) {
 }
 
 gfx::Frame render_float(const gfx::RenderRequest& r) {
-    if (!is_solution) GFX_TODO("broken.float");
     gfx::ImageRgbF img(r.width, r.height);
+    if (!is_solution) {
+        GFX_TODO("broken.float");
+        return img;  // a stub's neutral output, black: one the solution's ramp never equals
+    }
     for (int row = 0; row < r.height; ++row)
         for (int x = 0; x < r.width; ++x) img.at(x, row) = {float(x) / r.width, float(row) / r.height, 0.5f};
     // One bad value in the float frame: as 8 bits it would be 0 or 255, unseen.
