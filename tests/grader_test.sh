@@ -389,6 +389,7 @@ PY
     [[ -n $pcase ]] || fail "no hidden case with two parameters of its own"
     echo "The last case: $pparams." >>"$r/labs/$plab/README.md"
     echo '![](images/no_such.png)' >>"$r/labs/hdr/README.md"
+    echo 'See [the bench](../../bench/tissue/README.md).' >>"$r/labs/tissue/README.md"
     echo '      - run: echo not linted' >>"$r/.github/workflows/grade.yml"
     python3 "$src/tests/release_check.py" "$src" "$r" >"$tmp/log" 2>&1 && { cat "$tmp/log"; fail "planted leaks passed"; }
     for expected in "labs/transparency/composite.cpp: a copy of solutions/transparency/composite.cpp" \
@@ -397,6 +398,7 @@ PY
                     "labs/scanline/hidden.toml released" "docs/design.md: names hidden case $secret" \
                     "labs/$plab/README.md: states the parameters of hidden case $pcase" \
                     "labs/hdr/README.md: image images/no_such.png is not in the release" \
+                    "labs/tissue/README.md: link ../../bench/tissue/README.md is not in the release" \
                     ".github/workflows/grade.yml: not tools/ci/student-workflow.yml"; do
         grep -qF "FAIL: $expected" "$tmp/log" || { cat "$tmp/log"; fail "not reported: $expected"; }
     done
@@ -437,20 +439,62 @@ extra = [str(p.relative_to(rel)) for d in shared for p in [rel / d, *(rel / d).r
          if p.is_file() and str(p.relative_to(rel)) not in files]
 assert not bad and not extra, f"changed or missing in the release: {bad[:10]}; only in the release: {extra[:10]}"
 PY
-    # The release configures, its tests included, without the labs' own tests
-    # that stayed behind (tests/CMakeLists.txt finds the unit tests by glob).
-    cmake -S "$tmp/release" -B "$tmp/release-build" -G Ninja >"$tmp/log" 2>&1 || { tail -30 "$tmp/log"; fail "the release does not configure"; }
-    grep -q "^build tests/test-image " "$tmp/release-build/build.ninja" || fail "the release's tests were not configured"
-    ! grep -qE "^build tests/test-(transparency|zbuffer) " "$tmp/release-build/build.ninja" || fail "the release configured a lab's own test"
-    # Its labs (given code, stubs, manifests without the hidden cases) build
-    # against the framework and grade against its goldens, every case "not attempted".
-    r=$tmp/release
-    "$grader" grade "$r/labs" --labs-root "$r/labs" --solutions "$r/solutions" --references "$r/assets/reference" \
-        --work "$work" "${unsandboxed[@]}" --out "$tmp/rout" >"$tmp/log" 2>&1
-    [[ $? == 1 ]] || { tail -30 "$tmp/log"; fail "grading the release's stubs did not exit 1"; }
-    stubs_verdicts "$tmp/rout/report.json" "$r/labs" || fail "release grading wrong"
-    json 'assert not any(c["hidden"] for l in r["labs"] for c in l["cases"])' "$tmp/rout/report.json" || fail "the release graded a hidden case"
-    json 'assert sorted(l["lab"] for l in r["labs"])==sorted(sys.argv[2].split()), r["labs"]' "$tmp/rout/report.json" "$(ls "$src/labs")" || fail "the release grading left out a lab"
+    # The students' repository: the release committed as it is (its
+    # .gitignore applies), and a clone of that commit as the workflow's checkout.
+    c=$tmp/checkout
+    git -C "$tmp/release" init -q && git -C "$tmp/release" add -A &&
+        git -C "$tmp/release" -c user.name=gfxlabs -c user.email=gfxlabs@localhost commit -qm release &&
+        git clone -q "$tmp/release" "$c" || fail "could not commit and clone the release"
+    # Its workflow's steps run there as a runner runs them (tests/workflow_run.py:
+    # each step's shell, env and folder; the junit and upload steps' files
+    # checked), with stand-ins for what a test must not do. Install packages:
+    # tools/setup.sh installs nothing where they are there, and apt-get and sudo
+    # refuse. Compile the release's gfx-grade again: its sources and build files
+    # are the repository's byte for byte (checked above), so this build's
+    # gfx-grade stands in, given the checkout's labs and golden images (no
+    # solutions) and the shared work folder, whose builds of the labs it reuses.
+    mkdir -p "$tmp/bin" "$c/build/default/bin"
+    for tool in apt-get sudo; do
+        printf '#!/bin/sh\necho "grader.release: tools/setup.sh would install packages: install them first" >&2\nexit 1\n' >"$tmp/bin/$tool"
+    done
+    cat >"$tmp/bin/cmake" <<EOF
+#!/usr/bin/env bash
+# tools/grade.sh's build of gfx-grade in the checkout: its stand-in is there; any other target there is unexpected.
+[[ \$1 == --build && \$2 -ef "$c/build/default" ]] || exec "$(command -v cmake)" "\$@"
+[[ " \$* " == *" --target gfx-grade "* ]] && exit 0
+echo "grader.release: unexpected build in the checkout: cmake \$*" >&2; exit 1
+EOF
+    cat >"$c/build/default/bin/gfx-grade" <<EOF
+#!/usr/bin/env bash
+command=\$1; shift
+PATH="$PATH" exec "$grader" "\$command" --labs-root "$c/labs" --solutions "$c/solutions" --references "$c/assets/reference" \\
+    --work "$work" "\$@"
+EOF
+    chmod +x "$tmp/bin"/* "$c/build/default/bin/gfx-grade"
+    # Grading the stubs, the grade step exits 1 (a case did not pass: the job
+    # fails, as it should); every other step 0, the junit and upload ones included.
+    PATH="$tmp/bin:$PATH" python3 "$src/tests/workflow_check.py" run "$c/.github/workflows/grade.yml" "$c" --grade-exit 1 >"$tmp/log" 2>&1 ||
+        { tail -40 "$tmp/log"; fail "the workflow's steps did not run as expected in the release"; }
+    grep -q "step .* 'Install the packages': exit 0" "$tmp/log" || { cat "$tmp/log"; fail "tools/setup.sh did not run"; }
+    xmllint --noout --schema "$src/tests/report/junit.xsd" "$c/grade-out/junit.xml" || fail "the workflow's junit.xml does not validate"
+    [[ -s $c/grade-out/report.html ]] || fail "the workflow uploads no grade-out/report.html"
+    # tools/grade.sh configured the release (its preset), its tests included,
+    # without the labs' own tests that stayed behind (tests/CMakeLists.txt
+    # finds the unit tests by glob).
+    grep -q "^build tests/test-image " "$c/build/default/build.ninja" || fail "the release's tests were not configured"
+    ! grep -qE "^build tests/test-(transparency|zbuffer) " "$c/build/default/build.ninja" || fail "the release configured a lab's own test"
+    # Its labs (given code, stubs, manifests without the hidden cases) built
+    # against the framework and graded against its goldens, every case "not attempted".
+    stubs_verdicts "$c/grade-out/report.json" "$c/labs" || fail "release grading wrong"
+    json 'assert not any(c["hidden"] for l in r["labs"] for c in l["cases"])' "$c/grade-out/report.json" || fail "the release graded a hidden case"
+    json 'assert sorted(l["lab"] for l in r["labs"])==sorted(sys.argv[2].split()), r["labs"]' "$c/grade-out/report.json" "$(ls "$src/labs")" || fail "the release grading left out a lab"
+    # Every case of the release's manifests graded, once.
+    python3 - "$c/grade-out/report.json" "$c/labs" <<'PY' || fail "the release grading is not every case of its manifests"
+import json, pathlib, sys, tomllib
+graded = [c["name"] for l in json.load(open(sys.argv[1]))["labs"] for c in l["cases"]]
+declared = {c["name"] for t in pathlib.Path(sys.argv[2]).glob("*/lab.toml") for c in tomllib.loads(t.read_text())["case"]}
+assert len(graded) == len(set(graded)) and set(graded) == declared, (sorted(declared - set(graded)), sorted(set(graded) - declared))
+PY
     ;;
 *) fail "unknown check $check" ;;
 esac

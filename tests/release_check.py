@@ -14,7 +14,8 @@ Fails (exit 1, one line per finding) where the release holds
   name, or its parameters written as `key = value` where no visible case of
   the lab uses that value for that key (two of them, or its one, in its lab's
   handout or manifest; all of them, at least two, in tests/ or docs/);
-- a handout (labs/<lab>/README.md) image link that does not resolve;
+- a handout (labs/<lab>/README.md) image, or any relative link of a Markdown
+  file (handouts, docs, READMEs), that does not resolve inside the release;
 and where the released manifests are not the repository's lab.toml files, or
 the students' workflow (.github/workflows/grade.yml) is missing or not the
 linted tools/ci/student-workflow.yml byte for byte.
@@ -57,6 +58,17 @@ def text_of(p):
         return p.read_text()
     except (UnicodeDecodeError, OSError):
         return None
+
+
+LINK = re.compile(r"(!?)\[[^\]]*\]\(([^)\s]+)[^)]*\)|<img[^>]*src=[\"']([^\"']+)[\"']|^ {0,3}\[[^\]]+\]:\s*(\S+)", re.M)
+
+
+def links(markdown):
+    """(image or link, target) of every Markdown and <img> link outside code."""
+    markdown = re.sub(r"^ {0,3}(```|~~~).*?^ {0,3}\1", "", markdown, flags=re.S | re.M)
+    markdown = re.sub(r"`[^`\n]*`", "", markdown)
+    for bang, inline, img, ref in LINK.findall(markdown):
+        yield ("image" if bang or img else "link"), inline or img or ref
 
 
 def files(root):
@@ -152,13 +164,13 @@ def main(src, rel):
         for case in leaks_params(r, text):
             problems.append(f"{r}: states the parameters of hidden case {case}")
 
-    for readme in sorted((rel / "labs").glob("*/README.md")):
-        for link in re.findall(r"!\[[^\]]*\]\(([^)\s]+)[^)]*\)|<img[^>]*src=\"([^\"]+)\"", readme.read_text()):
-            target = next(t for t in link if t)
-            if "://" in target:
+    for md in sorted(rel.rglob("*.md")):
+        for kind, target in links(md.read_text()):
+            if "://" in target or target.startswith(("#", "mailto:")):
                 continue
-            if not (readme.parent / target.split("#")[0]).is_file():
-                problems.append(f"{readme.relative_to(rel)}: image {target} is not in the release")
+            to = (md.parent / target.split("#")[0]).resolve()
+            if not to.exists() or not to.is_relative_to(rel) or kind == "image" and not to.is_file():
+                problems.append(f"{md.relative_to(rel)}: {kind} {target} is not in the release")
 
     for p in problems:
         print("FAIL:", p)

@@ -2,7 +2,9 @@
 # release carries as .github/workflows/grade.yml) and the instructors' class
 # matrix (tools/ci/class-matrix.yml): yamllint and their structure
 # (workflow.lint, skipped where yamllint is missing), and each structural check
-# catching its fault (workflow.faults). Seconds. The release test runs its steps.
+# catching its fault (workflow.faults, which also runs the steps in a stand-in
+# checkout with each of a set of broken steps: tests/workflow_run.py). Seconds.
+# grader.release runs its steps in a clone of the release.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
     set(_workflow "${CMAKE_SOURCE_DIR}/tools/ci/student-workflow.yml")

@@ -5,10 +5,18 @@ instructors' class matrix (tools/ci/class-matrix.yml).
   workflow_check.py lint WORKFLOW [MATRIX]    yamllint, then the checks below (exit 77: no yamllint)
   workflow_check.py structure WORKFLOW        the checks below alone
   workflow_check.py faults WORKFLOW [MATRIX]  each check catches its fault: a copy of the workflow
-                                        with one fault each must fail, the workflow itself pass
+                                        with one fault each must fail, the workflow itself pass;
+                                        and the same for its run (below) in a stand-in checkout,
+                                        with a broken step command, a failing setup, ... (seconds)
   workflow_check.py run-steps WORKFLOW  print the `run:` commands a runner would execute after
-                                        its container bootstrap, one per line (for a test that
-                                        runs them locally)
+                                        its container bootstrap
+  workflow_check.py run WORKFLOW CHECKOUT [--grade-exit N]
+                                        run the job's steps in CHECKOUT (a git checkout of a
+                                        student repository) as a runner would (workflow_run.py):
+                                        exit 0 when the grade step ended with N (default 0), every
+                                        other step with 0, none was skipped after a failure, and
+                                        the junit and upload steps found their files; 2 where the
+                                        workflow uses what cannot run here
 
 The checks: it runs on push, in Debian 12; checks out the repository; installs with
 tools/setup.sh; grades with tools/grade.sh into grade-out/ and says so explicitly where it
@@ -19,11 +27,18 @@ doctor` and never --unsandboxed (that repository holds the solutions), each uplo
 shard; then one merge job that needs them all, merges every shard and runs tools/check-merge.
 Each failure is one line naming what is missing; exit 1.
 """
+import copy
+import os
+import pathlib
 import shutil
 import subprocess
 import sys
+import tempfile
 
 import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import workflow_run  # noqa: E402
 
 YAMLLINT_CONFIG = "{extends: default, rules: {line-length: {max: 110}, document-start: disable, truthy: {check-keys: false}}}"
 
@@ -116,7 +131,6 @@ def matrix_problems(workflow):
 
 
 def with_matrix_fault(workflow, fault):
-    import copy
     w = copy.deepcopy(workflow)
     shard, merge = w["jobs"]["shard"], w["jobs"]["merge"]
     batch = next(s for s in shard["steps"] if "gfx-grade batch" in s.get("run", ""))
@@ -140,7 +154,6 @@ MATRIX_FAULTS = ["fixed shard count", "unsandboxed", "no doctor", "fail fast", "
 
 def with_fault(workflow, fault):
     """A deep copy of `workflow` with one fault put in."""
-    import copy
     w = copy.deepcopy(workflow)
     _, steps = steps_of(w)
     grade = next(s for s in steps if s.get("run", "").startswith("tools/grade.sh"))
@@ -166,8 +179,122 @@ FAULTS = ["no push", "sandbox silently off", "report elsewhere", "upload only on
           "unpinned action", "no setup", "no checks permission"]
 
 
+def grade_step(workflow):
+    """The position (1-based, as workflow_run counts) of the one tools/grade.sh step."""
+    _, steps = steps_of(workflow)
+    (index,) = [i + 1 for i, s in enumerate(steps) if s.get("run", "").strip().startswith("tools/grade.sh")]
+    return index
+
+
+# A stand-in for tools/grade.sh in the faults' checkout: a report in --out DIR, one case failed.
+FAKE_GRADE = """#!/usr/bin/env bash
+set -eu
+out=grade-out
+while [[ $# -gt 0 ]]; do [[ $1 == --out ]] && out=$2; shift; done
+mkdir -p "$out"
+echo '<testsuites><testsuite name="l" tests="1"><testcase name="l.c"><failure/></testcase></testsuite></testsuites>' >"$out/junit.xml"
+echo '<html></html>' >"$out/report.html"
+exit 1
+"""
+
+
+def fake_checkout(root):
+    """A git checkout with stand-ins for tools/setup.sh and tools/grade.sh."""
+    (root / "tools").mkdir(parents=True)
+    (root / "labs").mkdir()
+    (root / "labs" / "README.md").write_text("labs\n")
+    (root / "tools" / "setup.sh").write_text("#!/bin/sh\nexit 0\n")
+    (root / "tools" / "grade.sh").write_text(FAKE_GRADE)
+    for f in ("setup.sh", "grade.sh"):
+        (root / "tools" / f).chmod(0o755)
+    git = ["git", "-C", str(root), "-c", "user.name=gfxlabs", "-c", "user.email=gfxlabs@localhost"]
+    for args in (["init", "-q"], ["add", "-A"], ["commit", "-qm", "release"]):
+        subprocess.run(git + args, check=True)
+
+
+def with_run_fault(workflow, fault):
+    """A deep copy of `workflow` whose run goes wrong in one way."""
+    w = copy.deepcopy(workflow)
+    _, steps = steps_of(w)
+    grade = steps[grade_step(w) - 1]
+    setup = next(s for s in steps if s.get("run", "").strip() == "tools/setup.sh")
+    junit = next(s for s in steps if s.get("uses", "").startswith("mikepenz/action-junit-report@"))
+    if fault == "broken grade command":
+        grade["run"] = grade["run"].replace("tools/grade.sh", "tools/grade-typo.sh")
+    elif fault == "failing setup":
+        setup["run"] = "tools/setup.sh && exit 3"
+    elif fault == "grade step in another folder":
+        grade["working-directory"] = "labs"
+    elif fault == "grade step without PATH":
+        grade["env"] = {"PATH": "/nonexistent"}
+    elif fault == "no report written":
+        grade["run"] = "mkdir -p grade-out; exit 1"
+    elif fault == "junit.xml broken":
+        grade["run"] = grade["run"].strip() + " || rc=$?; echo '<testsuites' >grade-out/junit.xml; exit ${rc:-0}"
+    elif fault == "junit only on success":
+        junit.pop("if")
+    return w
+
+
+# Each run fault, and what its run is to report.
+RUN_FAULTS = {"broken grade command": "exit 127", "failing setup": "skipped after a failed step",
+              "grade step in another folder": "exit 127", "grade step without PATH": "exit 127",
+              "no report written": "junit.xml: no such file", "junit.xml broken": "junit.xml: not XML",
+              "junit only on success": "skipped after a failed step"}
+
+# The runner itself: each step exits non-zero where its shell, environment or
+# folder is not the one the workflow sets; `after a failure` is skipped.
+RUNNER_CHECK = {"env": {"WORKFLOW": "w"}, "jobs": {"t": {"env": {"JOB": "j"},
+    "defaults": {"run": {"working-directory": "tools"}}, "steps": [
+        {"uses": "actions/checkout@v4"},
+        {"name": "default shell", "run": 'case $- in *e*) ;; *) exit 9;; esac\n'
+                                         '[ "${PWD##*/}" = tools ] && [ "$JOB$WORKFLOW" = jw ] && [ "$CI" = true ]'},
+        {"name": "bash", "shell": "bash", "run": "[[ -o pipefail ]]"},
+        {"name": "step env and folder", "env": {"JOB": "s"}, "working-directory": "labs",
+         "run": '[ "$JOB" = s ] && [ "${PWD##*/}" = labs ]'},
+        {"name": "python", "shell": "python", "run": "import sys\nsys.exit(0)"},
+        {"name": "fails", "run": "exit 4"},
+        {"name": "after a failure", "run": "true"},
+        {"name": "always", "if": "${{ always() }}", "run": "true"},
+        {"name": "on failure", "if": "failure()", "run": "true"}]}}}
+
+
+def quiet(_):
+    pass
+
+
+def run_faults(workflow):
+    """Each run fault fails the run in a stand-in checkout, the workflow's own run
+    passes, and the runner honours shells, env, folders and if:. 0: all so."""
+    failed = 0
+    with tempfile.TemporaryDirectory(prefix="workflow-faults-") as tmp:
+        for name, w in [(None, workflow)] + [(f, with_run_fault(workflow, f)) for f in RUN_FAULTS]:
+            checkout = pathlib.Path(tmp) / str(len(os.listdir(tmp)))
+            fake_checkout(checkout)
+            found = workflow_run.run_job(w, checkout, {grade_step(workflow): 1}, say=quiet)
+            if name is None and found:
+                print(f"workflow run: the workflow itself: {found}")
+                failed = 1
+            elif name and not any(RUN_FAULTS[name] in p for p in found):
+                print(f"workflow run: the fault '{name}' is not reported ({RUN_FAULTS[name]}): {found}")
+                failed = 1
+        checkout = pathlib.Path(tmp) / "runner"
+        fake_checkout(checkout)
+        found = workflow_run.run_job(RUNNER_CHECK, checkout, {6: 4}, say=quiet)
+        if found != ["step 7 'after a failure': skipped after a failed step"]:
+            print(f"workflow run: the runner's own check: {found}")
+            failed = 1
+    return failed
+
+
 def main():
-    if len(sys.argv) not in (3, 4) or sys.argv[1] not in ("lint", "structure", "faults", "run-steps"):
+    commands = ("lint", "structure", "faults", "run-steps", "run")
+    if len(sys.argv) < 3 or sys.argv[1] not in commands:
+        print(__doc__.strip().splitlines()[3], file=sys.stderr)
+        return 2
+    if sys.argv[1] == "run":
+        return run_command(load(sys.argv[2]), sys.argv[3:])
+    if len(sys.argv) > 4:
         print(__doc__.strip().splitlines()[3], file=sys.stderr)
         return 2
     command, path = sys.argv[1], sys.argv[2]
@@ -176,8 +303,7 @@ def main():
     matrix = load(matrix_path) if matrix_path else None
     if command == "run-steps":
         _, steps = steps_of(workflow)
-        # The first step bootstraps git inside the bare container (apt-get): not for a local run.
-        for step in steps[1:]:
+        for _, step in workflow_run.local_steps(steps):
             if "run" in step:
                 print(step["run"].strip())
         return 0
@@ -198,8 +324,10 @@ def main():
                 if not matrix_problems(with_matrix_fault(matrix, fault)):
                     print(f"{matrix_path}: the fault '{fault}' passes the checks")
                     failed = 1
+        failed |= run_faults(workflow)
         count = len(FAULTS) + (len(MATRIX_FAULTS) if matrix else 0)
-        print(f"workflow: {count} faults, each caught" if not failed else "workflow: a fault was missed")
+        print(f"workflow: {count} faults and {len(RUN_FAULTS)} run faults, each caught" if not failed
+              else "workflow: a fault was missed")
         return failed
     if command == "lint":
         if not shutil.which("yamllint"):
@@ -214,6 +342,25 @@ def main():
         found += [f"{matrix_path}: {p}" for p in matrix_problems(matrix)]
     for p in found:
         print(p)
+    return 1 if found else 0
+
+
+def run_command(workflow, args):
+    grade_exit = 0
+    if len(args) == 3 and args[1] == "--grade-exit" and args[2].isdigit():
+        grade_exit = int(args[2])
+    elif len(args) != 1:
+        print(__doc__.strip().splitlines()[3], file=sys.stderr)
+        return 2
+    checkout = args[0]
+    try:
+        found = workflow_run.run_job(workflow, checkout, {grade_step(workflow): grade_exit})
+    except workflow_run.WorkflowError as e:
+        print(f"workflow: cannot run here: {e}")
+        return 2
+    for p in found:
+        print(f"workflow run: {p}")
+    print("workflow: every step ran as expected" if not found else "workflow: the run went wrong")
     return 1 if found else 0
 
 
