@@ -67,17 +67,33 @@ std::pair<int, int> checked_size(const fs::path& path, const Imath::Box2i& windo
     return {static_cast<int>(w), static_cast<int>(h)};
 }
 
-}  // namespace
-
-ImageRgbF load_exr(const fs::path& path) {
+// Reads `path`, checks its magic number and opens it as an OpenEXR file for
+// `read(file, window, w, h)` (the data window and its checked size). Every
+// exception of the library becomes an InputError naming the file, one message
+// for all of its readers.
+template <typename Read>
+auto open_exr(const fs::path& path, Read read) {
     const std::string bytes = read_file(path);
     if (bytes.size() < 4 || !Imf::isImfMagic(bytes.data()))
         exr_fail(path, "not an OpenEXR file (bad magic number)");
     try {
+        // The header alone: InputFile reads no pixel until readPixels.
         MemoryStream stream(path, bytes);
         Imf::InputFile file(stream);
         const Imath::Box2i window = file.header().dataWindow();
         const auto [w, h] = checked_size(path, window);
+        return read(file, window, w, h);
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        exr_fail(path, std::string("truncated or corrupt OpenEXR file (") + e.what() + ")");
+    }
+}
+
+}  // namespace
+
+ImageRgbF load_exr(const fs::path& path) {
+    return open_exr(path, [&](Imf::InputFile& file, const Imath::Box2i& window, int w, int h) {
         const Imf::ChannelList& channels = file.header().channels();
         const bool rgb = channels.findChannel("R") || channels.findChannel("G") ||
                          channels.findChannel("B");
@@ -99,29 +115,13 @@ ImageRgbF load_exr(const fs::path& path) {
         if (!rgb)
             for (RgbF& p : img.pixels()) p.g = p.b = p.r;
         return img;
-    } catch (const InputError&) {
-        throw;
-    } catch (const std::exception& e) {
-        exr_fail(path, std::string("truncated or corrupt OpenEXR file (") + e.what() + ")");
-    }
+    });
 }
 
 ImageInfo read_exr_info(const fs::path& path) {
-    const std::string bytes = read_file(path);
-    if (bytes.size() < 4 || !Imf::isImfMagic(bytes.data()))
-        exr_fail(path, "not an OpenEXR file (bad magic number)");
-    try {
-        // The header alone: InputFile reads no pixel until readPixels.
-        MemoryStream stream(path, bytes);
-        Imf::InputFile file(stream);
-        const Imath::Box2i window = file.header().dataWindow();
-        const auto [w, h] = checked_size(path, window);
-        return {w, h, 32, false};
-    } catch (const InputError&) {
-        throw;
-    } catch (const std::exception& e) {
-        exr_fail(path, std::string("truncated or corrupt OpenEXR file (") + e.what() + ")");
-    }
+    return open_exr(path, [](Imf::InputFile&, const Imath::Box2i&, int w, int h) {
+        return ImageInfo{w, h, 32, false};
+    });
 }
 
 void save_exr(const fs::path& path, const ImageRgbF& image) {
