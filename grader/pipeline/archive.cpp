@@ -9,6 +9,7 @@
 
 #include "pipeline/hash.h"
 #include "sandbox/sandbox.h"
+#include "sandbox/tree_listing.h"
 
 namespace gfx::grade {
 namespace fs = std::filesystem;
@@ -64,19 +65,16 @@ fs::path copy_into_inbox(const fs::path& archive, const fs::path& inbox) {
 // (a relative one reaches the solutions from anywhere: `fixture ->
 // ../../solutions/fixture`) or a regular file with a second name (a hard link
 // member), as "NAME is a link (...)"; "" when there is none. Nothing is
-// followed on the way.
+// followed on the way (list_tree); a tree it cannot walk whole is refused too.
 std::string first_link_member(const fs::path& dest) {
-    std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(dest, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec)) {
-        const std::string name = it->path().lexically_relative(dest).string();
-        const fs::file_status status = it->symlink_status(ec);
-        if (ec) break;
-        if (fs::is_symlink(status))
-            return name + " is a link (symbolic, to " + fs::read_symlink(it->path(), ec).string() + ")";
-        if (fs::is_regular_file(status) && it->hard_link_count(ec) > 1) return name + " is a link (a hard link)";
+    const TreeListing tree = list_tree(dest);
+    if (!tree.error.empty()) return "? is unreadable (the unpacked archive cannot be walked: " + tree.error + ")";
+    if (!tree.links.empty()) {
+        std::error_code ec;
+        const fs::path& link = tree.links.front();
+        return link.string() + " is a link (symbolic, to " + fs::read_symlink(dest / link, ec).string() + ")";
     }
-    if (ec) return "? is unreadable (the unpacked archive cannot be walked: " + ec.message() + ")";
+    if (!tree.hard_linked.empty()) return tree.hard_linked.front().string() + " is a link (a hard link)";
     return "";
 }
 

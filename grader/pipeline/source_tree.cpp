@@ -5,29 +5,23 @@
 #include <set>
 #include <utility>
 
+#include "pipeline/grade.h"
 #include "pipeline/hash.h"
 #include "report/files.h"
+#include "sandbox/tree_listing.h"
 
 namespace gfx::grade {
 namespace fs = std::filesystem;
 
 namespace {
 
-// The regular files under `dir` (no symbolic link is followed or copied), as
-// paths relative to it.
+// The regular files under `dir` (list_tree: no symbolic link is followed or
+// copied), as paths relative to it. The grader's own tree: a part of it that
+// cannot be read is its fault, never a submission's missing given code.
 std::vector<fs::path> regular_files(const fs::path& dir) {
-    std::vector<fs::path> out;
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) return out;
-    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec)) {
-        if (it->is_symlink(ec)) {
-            it.disable_recursion_pending();
-            continue;
-        }
-        if (it->is_regular_file(ec)) out.push_back(fs::relative(it->path(), dir));
-    }
-    return out;
+    TreeListing tree = list_tree(dir);
+    if (!tree.error.empty()) throw GraderFault("the source tree cannot be read: " + tree.error);
+    return std::move(tree.files);
 }
 
 struct TreeReader {

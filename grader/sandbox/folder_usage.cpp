@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "sandbox/tree_listing.h"
+
 namespace gfx::grade {
 namespace fs = std::filesystem;
 
@@ -29,15 +31,11 @@ FolderUsage folder_usage(const fs::path& dir, std::size_t max_entries) {
 }
 
 namespace {
-// Regular files only, links not followed.
+// Regular files only, links not followed (list_tree). What cannot be read is
+// passed over and the walk goes on: the clean-up takes what it can reach.
 template <typename Fn>
 void for_each_file(const fs::path& dir, Fn fn) {
-    std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
-         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-        std::error_code status_ec;
-        if (it->is_regular_file(status_ec) && !it->is_symlink(status_ec)) fn(it->path());
-    }
+    for (const fs::path& rel : list_tree(dir).files) fn(dir / rel);
 }
 }  // namespace
 

@@ -1,0 +1,144 @@
+// tree_listing.h: list_tree finds a tree's regular files without following a
+// link of any kind, lists links and special files apart, and says which entry
+// it could not read while listing the rest.
+#include "sandbox/tree_listing.h"
+
+#include "sandbox/folder_usage.h"
+
+#include <gfx/files.h>
+
+#include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using gfx::grade::list_tree;
+using gfx::grade::TreeListing;
+using Paths = std::vector<fs::path>;
+
+namespace {
+
+struct TempDir {
+    fs::path path;
+    TempDir() : path(fs::temp_directory_path() / gfx::unique_name("gfx-tree-listing-test-")) {
+        fs::create_directories(path);
+        fs::permissions(path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                  fs::perms::others_read | fs::perms::others_exec);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+};
+
+void spit(const fs::path& path, const std::string& text) {
+    fs::create_directories(path.parent_path());
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+// Outside the listed tree: what a link would reach.
+void make_secret(const fs::path& dir) { spit(dir / "secret" / "answer.cpp", "the solution\n"); }
+
+// A tree with one of each kind of entry that a hostile submission can make.
+void make_tree(const fs::path& tree, const fs::path& secret) {
+    spit(tree / "top.cpp", "a\n");
+    spit(tree / "sub" / "inner.cpp", "b\n");
+    fs::create_symlink(secret / "answer.cpp", tree / "link_to_file.cpp");
+    fs::create_symlink(tree / "nowhere.cpp", tree / "dangling.cpp");
+    fs::create_directory_symlink(secret, tree / "sub" / "link_to_folder");
+    REQUIRE(::mkfifo((tree / "pipe.cpp").c_str(), 0644) == 0);
+    fs::create_hard_link(tree / "top.cpp", tree / "sub" / "second_name.cpp");
+}
+
+}  // namespace
+
+TEST_CASE("tree listing: links of every kind and FIFOs are listed apart, never followed", "[tree_listing]") {
+    TempDir tmp;
+    const fs::path tree = tmp.path / "tree", secret = tmp.path / "secret";
+    make_secret(tmp.path);
+    make_tree(tree, secret);
+    // Control: the links do reach the secret, and a walk that follows them
+    // (stat, as fs::is_regular_file does) takes it for a file of the tree.
+    REQUIRE(fs::is_regular_file(tree / "link_to_file.cpp"));
+    REQUIRE(fs::is_regular_file(tree / "sub" / "link_to_folder" / "answer.cpp"));
+    std::vector<fs::path> followed;
+    for (const auto& e : fs::recursive_directory_iterator(tree, fs::directory_options::follow_directory_symlink))
+        if (e.is_regular_file()) followed.push_back(e.path().lexically_relative(tree));
+    REQUIRE(std::count(followed.begin(), followed.end(), fs::path("sub/link_to_folder/answer.cpp")) == 1);
+
+    const TreeListing got = list_tree(tree);
+    CHECK(got.error == "");
+    CHECK(got.files == Paths{"sub/inner.cpp", "sub/second_name.cpp", "top.cpp"});
+    CHECK(got.hard_linked == Paths{"sub/second_name.cpp", "top.cpp"});
+    CHECK(got.links == Paths{"dangling.cpp", "link_to_file.cpp", "sub/link_to_folder"});
+    CHECK(got.special == Paths{"pipe.cpp"});
+}
+
+TEST_CASE("tree listing: a missing folder is empty, a link or a file in its place is an error", "[tree_listing]") {
+    TempDir tmp;
+    make_secret(tmp.path);
+    const TreeListing missing = list_tree(tmp.path / "no_such_folder");
+    CHECK(missing.error == "");
+    CHECK(missing.files.empty());
+
+    fs::create_directory_symlink(tmp.path / "secret", tmp.path / "linked");
+    const TreeListing linked = list_tree(tmp.path / "linked");
+    CHECK(linked.files.empty());  // the secret stays unread
+    CHECK(linked.error == (tmp.path / "linked").string() + ": a symbolic link, not followed");
+
+    const TreeListing file = list_tree(tmp.path / "secret" / "answer.cpp");
+    CHECK(file.files.empty());
+    CHECK(file.error == (tmp.path / "secret" / "answer.cpp").string() + ": Not a directory");
+}
+
+// An unreadable folder: root reads every folder, so the walk runs as nobody.
+TEST_CASE("tree listing: an unreadable folder is the error, the rest is still listed", "[tree_listing]") {
+    TempDir tmp;
+    const fs::path tree = tmp.path / "tree";
+    spit(tree / "a" / "open.cpp", "a\n");
+    spit(tree / "b" / "locked" / "hidden.cpp", "b\n");
+    spit(tree / "c" / "open.cpp", "c\n");
+    fs::permissions(tree / "b" / "locked", fs::perms::none);
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+        if (::geteuid() == 0 && ::setuid(65534) != 0) ::_exit(10);
+        const TreeListing got = list_tree(tree);
+        const bool error_named = got.error == (tree / "b" / "locked").string() + ": Permission denied";
+        const bool rest_listed = got.files == Paths{"a/open.cpp", "c/open.cpp"};
+        ::_exit((error_named ? 0 : 1) + (rest_listed ? 0 : 2));
+    }
+    int status = 0;
+    REQUIRE(::waitpid(child, &status, 0) == child);
+    REQUIRE(WIFEXITED(status));
+    INFO("exit 1: the error does not name the locked folder; 2: the rest is not listed; 10: setuid failed");
+    CHECK(WEXITSTATUS(status) == 0);
+    fs::permissions(tree / "b" / "locked", fs::perms::owner_all);
+}
+
+// folder_usage.h's clean-up after a build past its folder's limit walks the
+// build folder with list_tree: what a link points at outside it stays.
+TEST_CASE("tree listing: remove_files_written_since removes the new files, never a link's target", "[tree_listing]") {
+    TempDir tmp;
+    const fs::path build = tmp.path / "build", secret = tmp.path / "secret";
+    make_secret(tmp.path);
+    spit(build / "old.o", "old\n");
+    const gfx::grade::FolderFiles before = gfx::grade::folder_files(build);
+    CHECK(before.size() == 1);
+    make_tree(build, secret);
+    const std::uintmax_t freed = gfx::grade::remove_files_written_since(build, before);
+    CHECK(freed > 0);
+    CHECK(fs::exists(build / "old.o"));
+    CHECK_FALSE(fs::exists(build / "top.cpp"));
+    CHECK_FALSE(fs::exists(build / "sub" / "inner.cpp"));
+    CHECK(fs::exists(secret / "answer.cpp"));  // through link_to_file.cpp and sub/link_to_folder
+    CHECK(fs::is_symlink(build / "link_to_file.cpp"));  // links and FIFOs stay, as folder_usage.h says
+}
