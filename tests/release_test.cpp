@@ -3,6 +3,8 @@
 // file that is released.
 #include "pipeline/release.h"
 
+#include "sandbox/tree_listing.h"
+
 #include <gfx/error.h>
 #include <gfx/files.h>
 
@@ -81,6 +83,39 @@ TEST_CASE("release: the allowlist of top-level files and folders", "[release]") 
         INFO(left);
         CHECK(action(left) == FileAction::leave_out);
     }
+}
+
+// Each file of tools/ is released or not by name: a new tool fails here
+// until someone decides which (release.cpp's two lists).
+TEST_CASE("release: every file of tools/ is listed as released or not, and only those go", "[release]") {
+    const auto& released = gfx::grade::released_tools();
+    const auto& unreleased = gfx::grade::unreleased_tools();
+    const fs::path source = GFX_SOURCE_DIR;
+    const gfx::grade::TreeListing tools = gfx::grade::list_tree(source / "tools");
+    REQUIRE(tools.error == "");
+    REQUIRE(tools.files.size() >= 10);
+    CHECK(tools.links.empty());
+    for (const fs::path& file : tools.files) {
+        const fs::path rel = "tools" / file;
+        INFO(rel.string() << ": a new file of tools/; list it in released_tools() or unreleased_tools()");
+        CHECK(released.count(rel) + unreleased.count(rel) == 1);
+    }
+    // In a release (no solutions/, these tests are released) the unreleased
+    // tools are absent, as they should be.
+    const bool release = !fs::exists(source / "solutions");
+    for (const fs::path& rel : released) {
+        INFO(rel.string() << " is listed but not in tools/");
+        CHECK(fs::is_regular_file(source / rel));
+    }
+    for (const fs::path& rel : unreleased) {
+        INFO(rel.string() << (release ? " is in a release" : " is listed but not in tools/"));
+        CHECK(fs::is_regular_file(source / rel) == !release);
+    }
+    for (const fs::path& rel : released) CHECK(action(rel.string()) == FileAction::copy);
+    for (const fs::path& rel : unreleased) CHECK(action(rel.string()) == FileAction::leave_out);
+    // A tool nobody listed stays behind, where tools/ as a whole sent it out.
+    CHECK(action("tools/new-instructor-tool.sh") == FileAction::leave_out);
+    CHECK(action("tools/ci/new.yml") == FileAction::leave_out);
 }
 
 TEST_CASE("release: a lab's hidden.toml stays behind, its lab.toml goes", "[release]") {

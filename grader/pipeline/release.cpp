@@ -96,6 +96,28 @@ bool is_lab_test(const fs::path& rel, const HiddenCases& labs) {
 
 }  // namespace
 
+// tools/ file by file (release.h): a new script there stays behind until it is
+// listed, and tests/release_test.cpp fails until it is, here or below.
+const std::set<fs::path>& released_tools() {
+    static const std::set<fs::path> tools = {
+        "tools/setup.sh", "tools/grade.sh", "tools/test.sh",     // the README's commands
+        "tools/function_size.py", "tools/slowest_tests.py",      // what tools/test.sh runs
+        "tools/new-lab",                                         // docs/new-lab.md, tests/new_lab.cmake
+        "tools/ci/student-workflow.yml",                         // the students' workflow (mapped_files)
+        "tools/gradescope/setup.sh", "tools/gradescope/run_autograder",  // tests/gradescope.cmake
+        // docs/instructor.md's class grading, tested by the released tests
+        // (tests/slurm.cmake, tests/workflow.cmake).
+        "tools/slurm-grade", "tools/check-merge", "tools/compare-classes", "tools/ci/class-matrix.yml"};
+    return tools;
+}
+
+const std::set<fs::path>& unreleased_tools() {
+    // make-class makes a synthetic class out of solutions/ (docs/instructor.md,
+    // measuring batch): a release lacks them, so it cannot run there.
+    static const std::set<fs::path> tools = {"tools/make-class"};
+    return tools;
+}
+
 // The students' workflow (tools/ci/student-workflow.yml, linted there by
 // tests/workflow.cmake) goes where GitHub Actions looks for it in the
 // students' repository; the repository's own .github/ is not released.
@@ -110,6 +132,7 @@ FileAction release_file(const fs::path& rel, const HiddenCases& hidden, const fs
     const std::string top = it->string();
     const auto depth = std::distance(rel.begin(), rel.end());
     if (!released_tops().count(top)) return FileAction::leave_out;
+    if (top == "tools") return released_tools().count(rel) ? FileAction::copy : FileAction::leave_out;
     // labs/<lab>/hidden.toml: the hidden cases.
     if (top == "labs" && depth == 3 && rel.filename() == "hidden.toml") return FileAction::leave_out;
     if (top == "tests" && is_lab_test(rel, hidden)) return FileAction::leave_out;

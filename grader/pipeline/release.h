@@ -29,11 +29,17 @@ using HiddenCases = std::map<std::string, std::set<std::string>>;  // every lab 
 // repository): nothing, the file as it is, or `content` (a golden images'
 // MANIFEST.json without the hidden cases, read from `repo`). By allowlist:
 // the build files, .ci, cmake, framework, grader, labs without hidden.toml,
-// tools, docs, assets without the hidden cases' goldens, tests without the
+// the tools of released_tools(), docs, assets without the hidden cases' goldens, tests without the
 // labs' own tests (which link and hold solution code).
 enum class FileAction { leave_out, copy, rewrite };
 FileAction release_file(const std::filesystem::path& rel, const HiddenCases& hidden,
                         const std::filesystem::path& repo, std::string& content);
+
+// tools/, by file: what a release holds (the README's commands, what the
+// released tests and docs call) and what it does not. Every file of tools/
+// is in one of the two (tests/release_test.cpp).
+const std::set<std::filesystem::path>& released_tools();
+const std::set<std::filesystem::path>& unreleased_tools();
 
 // Released files that the release holds a second time under another path
 // (repository path -> release path): tools/ci/student-workflow.yml as
