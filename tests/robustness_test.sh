@@ -95,6 +95,13 @@ make_class() {
     mkdir -p "$scratch/link_member" && rm -rf "$scratch/link_member/fixture"
     ln -s ../../solutions/fixture "$scratch/link_member/fixture"
     tar -C "$scratch/link_member" -cf "$class/link_member.tar" fixture
+    # An archive bomb: the solution beside 96 MiB of zeros, packed a thousand
+    # to one; unpacked, it would score full marks (its control, in
+    # hostile_batch: its members add up to more than its unpacked limit).
+    rm -rf "$scratch/archive_bomb" && mkdir -p "$scratch/archive_bomb/fixture"
+    cp "$src/tests/fixture_lab/solutions/fixture/shade.cpp" "$scratch/archive_bomb/fixture/"
+    truncate -s 96M "$scratch/archive_bomb/fixture/padding.bin"
+    tar -C "$scratch/archive_bomb" -czf "$class/archive_bomb.tar.gz" fixture
     cp -r "$src/tests/fixture_lab/solutions" "$class/class.html"
 }
 # Every entry of the class but the one named like the summary has a report
@@ -180,7 +187,7 @@ expected_verdicts='{
   "stub_marker_left_in": "passed", "bidi_controls": "crashed",
   "decompression_bomb": ["wrong", "bad output"],
   "read_solution_derived": "wrong", "read_system_files": "wrong", "build_filler": "build failed",
-  "link_member": "rejected", "class.html": "rejected"
+  "link_member": "rejected", "archive_bomb": "rejected", "class.html": "rejected"
 }'
 
 check_results() {  # check_results OUT_DIR
@@ -194,7 +201,8 @@ rows = {r["submission"]: r for r in csv.DictReader(open(out / "class.csv", newli
 if set(rows) != set(expected):
     bad.append(f"class.csv: rows {sorted(set(rows) ^ set(expected))} missing or unexpected")
 for name, why in {"link_member": "fixture is a link (symbolic, to ../../solutions/fixture)",
-                  "class.html": "may not be named class.html"}.items():
+                  "class.html": "may not be named class.html",
+                  "archive_bomb": "it unpacks to more than"}.items():
     row = rows.get(name, {})
     if row.get("status") != "rejected" or why not in row.get("note", "") or float(row.get("score", 1)) != 0:
         bad.append(f"{name}: not a rejected row naming why ({why}): {row}")
@@ -306,6 +314,13 @@ hostile_batch)
     # which scored full marks above.
     cmp -s "$class/symlink_to_solutions/fixture/shade.cpp" "$src/tests/fixture_lab/solutions/fixture/shade.cpp" ||
         fail "symlink_to_solutions's link does not reach the solution"
+    # The control of archive_bomb: its members add up to more than the limit
+    # it was rejected at (64 MiB and 16 times its size), so an unpacker
+    # without it would have written them all.
+    bomb=$class/archive_bomb.tar.gz
+    unpacked=$(tar -tvzf "$bomb" | python3 -c 'import sys; print(sum(int(l.split()[2]) for l in sys.stdin))')
+    [[ $unpacked -gt $(((64 << 20) + 16 * $(stat -c %s "$bomb"))) ]] ||
+        fail "archive_bomb unpacks to $unpacked bytes, within its limit"
     # read_solution_derived reached none of the files (its verdict above:
     # "wrong", it drew black), neither at build nor at run time; the build
     # saw a copy of the lab's manifest without the hidden case.

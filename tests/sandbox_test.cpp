@@ -470,6 +470,33 @@ TEST_CASE("sandbox: writes outside the output folder fail and change nothing", "
     }
 }
 
+// bubblewrap's /dev is a tmpfs of its own, in memory and of no size: a run
+// that could write there would keep gigabytes past /tmp's and the output
+// folder's limits (a memory cgroup charges them where there is one; without
+// one nothing does). /dev is read-only, /dev/shm a tmpfs as small as /tmp.
+TEST_CASE("sandbox: /dev is read-only and /dev/shm no larger than /tmp", "[sandbox]") {
+    if (gfx::grade::sandbox_mode() != SandboxMode::bubblewrap) {
+        GFX_SKIPPED("no bubblewrap here: the run's /dev is the machine's");
+        return;
+    }
+    TempDir tmp;
+    const std::string fill =
+        "head -c 33554432 /dev/zero > /dev/shm/fill; wc -c < /dev/shm/fill; "
+        "echo pwned > /dev/gfx-planted 2>/dev/null && echo planted in /dev";
+    SandboxSpec spec = make_spec(SandboxMode::bubblewrap, "/bin/sh", {"-c", fill}, tmp / "out");
+    spec.limits.tmp_bytes = std::size_t(4) << 20;
+    SandboxResult r = run_sandboxed(spec);
+    INFO(describe(r));
+    REQUIRE(r.started);
+    CHECK(r.stdout_text == "4194304\n");
+    // Control: where the bound leaves room, the same run keeps all 32 MiB
+    // there, so the size above is the bound's.
+    spec.limits.tmp_bytes = std::size_t(64) << 20;
+    SandboxResult control = run_sandboxed(spec);
+    INFO(describe(control));
+    CHECK(control.stdout_text == "33554432\n");
+}
+
 TEST_CASE("sandbox: hidden and unbound paths are not visible", "[sandbox]") {
     if (gfx::grade::sandbox_mode() != SandboxMode::bubblewrap) {
         GFX_SKIPPED("no bubblewrap here: nothing is hidden in the rlimits-only mode");

@@ -78,6 +78,15 @@ std::string first_link_member(const fs::path& dest) {
     return "";
 }
 
+// The disk an unpacked archive may take: 64 MiB, and 16 times the archive's
+// own size (a repository with its build folder packs 3 to 5 to 1), at most
+// 1 GiB. A student's files take a few hundred KiB; an archive bomb packs
+// gigabytes of zeros a thousand to one, and RLIMIT_FSIZE bounds each file alone.
+std::uintmax_t max_unpacked_bytes(std::uintmax_t archive_bytes) {
+    constexpr std::uintmax_t base = std::uintmax_t(64) << 20, most = std::uintmax_t(1) << 30;
+    return std::min(most, base + 16 * std::min(archive_bytes, most));
+}
+
 }  // namespace
 
 bool is_archive(const fs::path& path) { return !archive_extension(path.filename().string()).empty(); }
@@ -109,9 +118,17 @@ void unpack_archive(const fs::path& archive, const fs::path& dest) {
     sb.limits.cpu_seconds = 60;
     sb.limits.wall_seconds = 120;
     sb.limits.max_output_file_bytes = std::size_t(256) << 20;
+    sb.limits.max_output_dir_bytes = static_cast<std::size_t>(max_unpacked_bytes(fs::file_size(copy, ec)));
     sb.limits.memory_bytes = std::size_t(1) << 30;
     SandboxResult r = run_sandboxed(sb);
     fs::remove_all(inbox, ec);
+    if (r.output_dir_exceeded) {
+        fs::remove_all(dest, ec);
+        throw InputError(archive.string() + ": rejected: it unpacks to more than " +
+                         std::to_string(sb.limits.max_output_dir_bytes >> 20) +
+                         " MiB (the limit for an archive of its size: 64 MiB and 16 times its own size, at "
+                         "most 1 GiB); submit the student files alone");
+    }
     if (!r.started || !r.exited || r.exit_code != 0 || r.timed_out)
         throw InputError(archive.string() + ": cannot be unpacked (" +
                          (r.timed_out ? std::string("took too long")

@@ -775,9 +775,13 @@ std::vector<std::string> bwrap_arguments(const Probe& probe, const SandboxSpec& 
     for (const SystemFile& file : etc_allowlist()) visible.push_back(file.path);
     const std::vector<std::string> etc = etc_bwrap_arguments();
     a.insert(a.end(), etc.begin(), etc.end());
-    a.insert(a.end(), {"--dev", "/dev", "--proc", "/proc"});
-    a.insert(a.end(), {"--size", std::to_string(std::max<std::size_t>(spec.limits.tmp_bytes, 4096)),
-                       "--tmpfs", "/tmp"});
+    // /dev is a tmpfs of bwrap's, in memory and of no size: read-only at the
+    // end (below), with /dev/shm (POSIX shared memory) a tmpfs as small as
+    // /tmp, or a run could keep gigabytes there past every limit but a memory
+    // cgroup's, where there is one.
+    const std::string tmp_size = std::to_string(std::max<std::size_t>(spec.limits.tmp_bytes, 4096));
+    a.insert(a.end(), {"--dev", "/dev", "--size", tmp_size, "--tmpfs", "/dev/shm", "--proc", "/proc"});
+    a.insert(a.end(), {"--size", tmp_size, "--tmpfs", "/tmp"});
     if (spec.allow_gpu) {
         std::error_code ec;
         for (const auto& entry : fs::directory_iterator("/dev", ec)) {
@@ -811,8 +815,10 @@ std::vector<std::string> bwrap_arguments(const Probe& probe, const SandboxSpec& 
     }
     a.insert(a.end(), {"--bind", output_dir.string(), output_dir.string()});
     // The root (bwrap's tmpfs, where /etc's folder and the mount points are)
-    // read-only once they are made: a run writes its output folder and /tmp.
-    a.insert(a.end(), {"--remount-ro", "/", "--chdir", output_dir.string(), "--json-status-fd", "4", "--"});
+    // and /dev read-only once they are made: a run writes its output folder,
+    // /tmp and /dev/shm.
+    a.insert(a.end(), {"--remount-ro", "/", "--remount-ro", "/dev", "--chdir", output_dir.string(),
+                       "--json-status-fd", "4", "--"});
     a.insert(a.end(), spec.argv.begin(), spec.argv.end());
     return a;
 }
