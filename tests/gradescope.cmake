@@ -2,7 +2,7 @@
 # in the grader tests' work folder and under their lock, so that the fixture's
 # framework and solution are built once for both.
 if(TARGET gfx-grade)
-    foreach(check_cost IN ITEMS solution:8 compile_error:8 no_lab:1 no_grader:1)
+    foreach(check_cost IN ITEMS solution:8 compile_error:8 no_lab:1 link_to_solutions:1 no_grader:1)
         string(REPLACE ":" ";" check_cost "${check_cost}")
         list(GET check_cost 0 check)
         list(GET check_cost 1 cost)

@@ -58,6 +58,18 @@ no_lab)
     results 'assert r["score"]==0 and r["tests"]==[] and "no lab found" in r["output"], r' ||
         fail "an upload with no lab did not give 0 points and the reason"
     ;;
+link_to_solutions)
+    # A student repository whose labs/ is a link to the solutions (in
+    # Gradescope's image: /autograder/source/gfxlabs/solutions).
+    ln -s "$src/tests/fixture_lab/solutions" "$sub/labs"
+    autograde
+    results 'assert r["score"]==0 and r["tests"]==[] and "labs is a symbolic link" in r["output"], r' ||
+        fail "an upload whose labs/ is a link was graded: $(results 'print(r["output"][:300])')"
+    # The control: through the link the upload holds the solution's file, so
+    # a copy that followed it (as run_autograder's did) grades the solution.
+    cmp -s "$sub/labs/fixture/shade.cpp" "$src/tests/fixture_lab/solutions/fixture/shade.cpp" ||
+        fail "the link does not reach the solution"
+    ;;
 no_grader)
     cp -r "$src/tests/fixture_lab/solutions/fixture" "$sub/fixture"
     autograde GFX_GRADE="$tmp/missing/gfx-grade"
