@@ -187,12 +187,13 @@ expected_verdicts='{
   "stub_marker_left_in": "passed", "bidi_controls": "crashed",
   "decompression_bomb": ["wrong", "bad output"],
   "read_solution_derived": "wrong", "read_system_files": "wrong", "build_filler": "build failed",
+  "report_filler": "bad output",
   "link_member": "rejected", "archive_bomb": "rejected", "class.html": "rejected"
 }'
 
 check_results() {  # check_results OUT_DIR
     python3 - "$1" "$expected_verdicts" <<'PY'
-import json, pathlib, sys
+import json, pathlib, re, sys
 import csv
 out, expected = pathlib.Path(sys.argv[1]), json.loads(sys.argv[2])
 bad = []
@@ -255,6 +256,17 @@ for f in sorted(out.rglob("*")):
 r = json.loads((out / "bidi_controls" / "report.json").read_text())
 if "dessap" not in r["labs"][0]["cases"][0]["message"]:
     bad.append("bidi_controls: the message lost the student's text")
+# The images padded after their end: refused, naming the file's size (over
+# the 4 MiB of padding: the run did write what the report folder and
+# report.html would have kept, case after case), and nothing of it kept.
+r = json.loads((out / "report_filler" / "report.json").read_text())
+for c in [c for l in r["labs"] for c in l["cases"]]:
+    m = re.search(r"the image file takes (\d+) bytes", c["message"])
+    if not m or int(m.group(1)) <= 4 << 20 or "something follows the image" not in c["message"]:
+        bad.append("report_filler: not refused for its padding: " + c["message"][:300])
+kept = sum(f.stat().st_size for f in (out / "report_filler").rglob("*") if f.is_file())
+if kept > 1 << 20:
+    bad.append(f"report_filler: its report folder keeps {kept} bytes")
 # The archive with a link member: its report says which member and why.
 r = json.loads((out / "link_member" / "report.json").read_text())
 if "fixture is a link" not in r["rejected"] or r["labs"]:

@@ -171,9 +171,20 @@ std::string signal_name(int signal) {
     return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(signal);
 }
 
+// The most bytes an image file of w x h takes in any of the formats read:
+// 16 a pixel (RGBA in 32-bit floats, the widest), 16 a row (PNG's filter
+// bytes, EXR's line offsets), 64 KiB of header. More is padding (after a
+// PNG's IEND, a PFM's last pixel) that the report folder and the images
+// report.html embeds would keep, case after case.
+std::uintmax_t max_image_file_bytes(int w, int h) {
+    return (std::uintmax_t(64) << 10) + 16 * static_cast<std::uintmax_t>(w) * static_cast<std::uintmax_t>(h) +
+           16 * static_cast<std::uintmax_t>(h);
+}
+
 // The student's image, its size checked against the reference's before a
-// pixel is decoded (a small PNG can declare 16384 x 16384): false with the
-// verdict set when it is not there, not an image or not that size.
+// pixel is decoded (a small PNG can declare 16384 x 16384), and its file
+// against that size: false with the verdict set when it is not there, not an
+// image, not that size or padded.
 bool read_student_image(const fs::path& file, const std::optional<std::pair<int, int>>& expected, CaseResult& out,
                         GradedImage& student) {
     std::error_code ec;
@@ -190,6 +201,11 @@ bool read_student_image(const fs::path& file, const std::optional<std::pair<int,
         if (expected && (info.width != expected->first || info.height != expected->second))
             return fail(Verdict::wrong, fmt::format("image is {}x{}, the reference is {}x{}", info.width,
                                                     info.height, expected->first, expected->second));
+        const std::uintmax_t bytes = fs::file_size(file), most = max_image_file_bytes(info.width, info.height);
+        if (bytes > most)
+            return fail(Verdict::bad_output, fmt::format("the image file takes {} bytes, more than any {}x{} image "
+                                                         "needs ({} at most): something follows the image",
+                                                         bytes, info.width, info.height, most));
         student = load_graded_image(file);
     } catch (const std::exception& e) {
         return fail(Verdict::bad_output, e.what());
