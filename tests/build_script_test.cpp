@@ -5,11 +5,13 @@
 // `: && a && b && :` shape, where `set -e` would go on.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gfx/files.h>
 
@@ -133,4 +135,49 @@ TEST_CASE("a student file's compile searches the precompiled header's folder jus
     // The control: without one, the command is as ninja gave it.
     CHECK(submission_build_script({compile}, f.shared_src, f.shared_build, f.snapshot, f.build).find(pch.string()) ==
           std::string::npos);
+}
+
+TEST_CASE("a make rule's prerequisites: escaped spaces, continued lines, the target left out") {
+    using gfx::grade::make_rule_prerequisites;
+    using Paths = std::vector<fs::path>;
+    CHECK(make_rule_prerequisites("t.o: a.h /usr/include/b\\ c.h \\\n  d$$.h\n") ==
+          Paths{"a.h", "/usr/include/b c.h", "d$.h"});
+    CHECK(make_rule_prerequisites("").empty());
+}
+
+// GCC takes a .gch whatever became of the headers it was made from: the key
+// of its inputs (the -M list's files by content) is what makes it again. The
+// "system" header here stands for GLM or libpng after an upgrade.
+TEST_CASE("the precompiled header is made again when a header it includes changes, and only then") {
+    Folders f;
+    const fs::path given = f.root / "tree" / "labs" / "lab", system = f.root / "usr" / "include";
+    const fs::path gch = f.root / "pch" / "lab" / "f.h.gch";
+    for (const fs::path& p : {given, system, f.shared_build}) fs::create_directories(p);
+    std::ofstream(given / "f.h") << "#pragma once\n#include <dep.h>\ninline int f() { return g(); }\n";
+    std::ofstream(system / "dep.h") << "#pragma once\ninline int g() { return 1; }\n";
+    const std::string compile = "c++ -isystem " + system.string() + " -I" + given.string() + " -std=c++20 -MD -MT o.o "
+                                "-MF o.o.d -o o.o -c " + (f.shared_src / "lab" / "f.cpp").string();
+    const std::string precompile = gfx::grade::precompile_command(compile, given / "f.h", gch);
+    const auto key = [&] { return read(gch.string() + ".key"); };
+
+    REQUIRE(gfx::grade::update_precompiled_header(precompile, gch, f.shared_build));
+    REQUIRE(fs::exists(gch));
+    const std::string first_key = key();
+    CHECK(first_key.find((system / "dep.h").string()) != std::string::npos);  // the system header is in it
+    // The same inputs: kept, not made again.
+    const auto made = fs::last_write_time(gch);
+    fs::last_write_time(gch, made - std::chrono::hours(1));
+    REQUIRE(gfx::grade::update_precompiled_header(precompile, gch, f.shared_build));
+    CHECK(fs::last_write_time(gch) == made - std::chrono::hours(1));
+    // The system header upgraded, the command the same: made again. (The
+    // control: the old key, the command alone, did not change.)
+    std::ofstream(system / "dep.h") << "#pragma once\ninline int g() { return 2; }\n";
+    REQUIRE(gfx::grade::update_precompiled_header(precompile, gch, f.shared_build));
+    CHECK(fs::last_write_time(gch) != made - std::chrono::hours(1));
+    CHECK(key() != first_key);
+    CHECK(key().substr(0, key().find('\n')) == first_key.substr(0, first_key.find('\n')));  // same command
+    // A header that no longer compiles: no .gch, the build reads the header.
+    std::ofstream(system / "dep.h") << "#error broken\n";
+    CHECK_FALSE(gfx::grade::update_precompiled_header(precompile, gch, f.shared_build));
+    CHECK_FALSE(fs::exists(gch));
 }

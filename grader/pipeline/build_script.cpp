@@ -1,7 +1,14 @@
 #include "pipeline/build_script.h"
 
+#include <gfx/files.h>
+
+#include <optional>
 #include <set>
 #include <sstream>
+
+#include "pipeline/hash.h"
+#include "report/files.h"
+#include "sandbox/process.h"
 
 namespace gfx::grade {
 namespace fs = std::filesystem;
@@ -92,6 +99,77 @@ std::string precompile_command(const std::string& compile, const fs::path& heade
         }
     }
     return compiles && writes ? out.substr(1) : "";
+}
+
+std::vector<fs::path> make_rule_prerequisites(const std::string& rule) {
+    std::vector<fs::path> out;
+    std::string word;
+    bool target = true;  // the first word ("t.o:") names what is made
+    const auto end_word = [&] {
+        if (!word.empty() && !target) out.emplace_back(word);
+        if (!word.empty() && word.back() == ':') target = false;
+        word.clear();
+    };
+    for (std::size_t i = 0; i < rule.size(); ++i) {
+        const char c = rule[i];
+        if (c == '\\' && i + 1 < rule.size() && (rule[i + 1] == '\n' || rule[i + 1] == ' ')) {
+            if (rule[++i] == ' ') word += ' ';  // "\ " is a space in a name; "\\\n" goes on
+            else end_word();
+        } else if (c == '$' && i + 1 < rule.size() && rule[i + 1] == '$') {
+            word += rule[++i];
+        } else if (c == ' ' || c == '\t' || c == '\n') {
+            end_word();
+        } else {
+            word += c;
+        }
+    }
+    end_word();
+    return out;
+}
+
+namespace {
+
+// The key of a precompiled header: its command, then each file it reads with
+// its content's hash ("-" for one that cannot be read), one a line.
+std::optional<std::string> precompile_key(const std::string& precompile, const fs::path& gch, const fs::path& cwd) {
+    const fs::path deps = gch.string() + ".d";
+    // The same command listing what it reads into `deps`; its -o into
+    // /dev/null, since with -M it would name the rule's file (our .gch).
+    const std::string output = " -o " + shell_quoted(gch.string()) + " ";
+    std::string list = precompile;
+    if (list.find(output) == std::string::npos) return std::nullopt;
+    replace_all(list, output, " -o /dev/null ");
+    ProcessResult r = run_process({"/bin/sh", "-c", list + " -M -MF " + shell_quoted(deps.string())}, cwd, 300);
+    const std::optional<std::string> rule = try_read_file(deps);
+    std::error_code ec;
+    fs::remove(deps, ec);
+    if (r.exit_code != 0 || !rule) return std::nullopt;
+    std::string key = precompile + "\n";
+    for (const fs::path& file : make_rule_prerequisites(*rule)) {
+        const std::optional<std::string> content = try_read_file(file.is_absolute() ? file : cwd / file);
+        key += (content ? sha256_hex(*content) : std::string("-")) + "  " + file.string() + "\n";
+    }
+    return key;
+}
+
+}  // namespace
+
+bool update_precompiled_header(const std::string& precompile, const fs::path& gch, const fs::path& cwd) {
+    if (precompile.empty()) return false;
+    std::error_code ec;
+    fs::create_directories(gch.parent_path(), ec);
+    const std::optional<std::string> key = precompile_key(precompile, gch, cwd);
+    const fs::path key_file = gch.string() + ".key";
+    if (key && fs::exists(gch, ec) && try_read_file(key_file) == key) return true;
+    fs::remove(key_file, ec);
+    fs::remove(gch, ec);
+    if (!key) return false;  // its headers do not even preprocess now
+    if (run_process({"/bin/sh", "-c", precompile}, cwd, 300).exit_code != 0) {
+        fs::remove(gch, ec);
+        return false;
+    }
+    write_file_atomic(key_file, *key);
+    return true;
 }
 
 std::string first_quoted_include(const std::string& source) {

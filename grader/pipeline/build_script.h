@@ -44,6 +44,21 @@ std::string submission_build_script(const std::vector<std::string>& commands, co
 std::string precompile_command(const std::string& compile, const std::filesystem::path& header,
                                const std::filesystem::path& gch);
 
+// The files a compile reads, from the make rule that GCC's -M writes
+// ("t.o: a.h b\\ c.h \\\n d.h": a.h, "b c.h", d.h), in its order.
+std::vector<std::filesystem::path> make_rule_prerequisites(const std::string& rule);
+
+// Makes `gch` with `precompile` (precompile_command's, run by sh in `cwd`)
+// unless the key beside it (`gch`.key) says it was made by the same command
+// from the same files: every file that the compiler reads for the header (its
+// -M list, asked again each time, so that a header that now shadows another is
+// seen) with its content. A changed lab, framework or system header (an
+// upgrade of GLM or libpng) makes it again: GCC checks a .gch against its
+// flags and macros, never against the headers it was made from. Whether `gch`
+// is there and current; where it cannot be made, there is none.
+bool update_precompiled_header(const std::string& precompile, const std::filesystem::path& gch,
+                               const std::filesystem::path& cwd);
+
 // The header that `source` includes first with quotes ("scanline.h"), or "".
 std::string first_quoted_include(const std::string& source);
 

@@ -497,15 +497,7 @@ PrecompiledHeader precompiled_header(const SharedBuild& shared, const fs::path& 
     auto found = made.find(dir.string());
     if (found != made.end()) return found->second;
     WorkFolderLock folder_lock(dir.string() + ".lock", "precompiling the lab's header");
-    const fs::path stamp = dir / "command.txt";
-    if (command.empty()) return made[dir.string()] = {};
-    if (!fs::exists(dir / (header + ".gch"), ec) || try_read_file(stamp) != command) {
-        fs::remove_all(dir, ec);
-        fs::create_directories(dir);
-        ProcessResult r = run_process({"/bin/sh", "-c", command}, shared.build, 300);
-        if (r.exit_code != 0) return made[dir.string()] = {};
-        write_file_atomic(stamp, command);
-    }
+    if (!update_precompiled_header(command, dir / (header + ".gch"), shared.build)) return made[dir.string()] = {};
     return made[dir.string()] = PrecompiledHeader{dir, given};
 }
 
