@@ -11,23 +11,13 @@
 
 #include "report/report.h"
 
+#include "temp_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using gfx::test::TempDir;
 using gfx::grade::reserved_name_problem;
-
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "gfx-batch-test-XXXXXX").string();
-        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-        path = pattern;
-    }
-    ~TempDir() {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-    }
-};
 
 }  // namespace
 

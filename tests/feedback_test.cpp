@@ -14,24 +14,16 @@
 #include "pipeline/grade.h"
 #include "pipeline/layout.h"
 
+#include "temp_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using gfx::test::TempDir;
 using gfx::ImageRgbF;
 using gfx::RgbF;
 using gfx::grade::detect_layout;
 using gfx::grade::first_compiler_error;
-
-struct TempDir {
-    fs::path path =
-        fs::temp_directory_path() / ("gfx-feedback-" + std::to_string(::getpid()) + "-" +
-                                     std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    TempDir() { fs::create_directories(path); }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
 
 void touch(const fs::path& file) {
     fs::create_directories(file.parent_path());

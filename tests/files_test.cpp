@@ -16,20 +16,14 @@
 #include <thread>
 #include <vector>
 
+#include "temp_dir.h"
+
 namespace fs = std::filesystem;
+using gfx::test::TempDir;
 using gfx::grade::write_file_atomic;
 using gfx::grade::write_text_if_changed;
 
 namespace {
-
-struct TempDir {
-    fs::path path = fs::temp_directory_path() / gfx::unique_name("gfx-files-test-");
-    TempDir() { fs::create_directories(path); }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
 
 std::size_t entries_in(const fs::path& dir) {
     std::size_t n = 0;

@@ -15,20 +15,12 @@
 #include <string>
 #include <unistd.h>
 
+#include "temp_dir.h"
+
 namespace fs = std::filesystem;
+using gfx::test::TempDir;
 
 namespace {
-
-struct TempDir {
-    fs::path path;
-    TempDir() : path(fs::temp_directory_path() / gfx::unique_name("gfx-source-tree-test-")) {
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
 
 void spit(const fs::path& path, const std::string& text) {
     fs::create_directories(path.parent_path());

@@ -19,25 +19,15 @@
 #include <string>
 #include <vector>
 
+#include "temp_dir.h"
+
 namespace fs = std::filesystem;
+using gfx::test::TempDir;
 using gfx::grade::list_tree;
 using gfx::grade::TreeListing;
 using Paths = std::vector<fs::path>;
 
 namespace {
-
-struct TempDir {
-    fs::path path;
-    TempDir() : path(fs::temp_directory_path() / gfx::unique_name("gfx-tree-listing-test-")) {
-        fs::create_directories(path);
-        fs::permissions(path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
-                                  fs::perms::others_read | fs::perms::others_exec);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
 
 void spit(const fs::path& path, const std::string& text) {
     fs::create_directories(path.parent_path());
