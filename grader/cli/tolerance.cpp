@@ -10,6 +10,8 @@
 #include <regex>
 #include <sstream>
 
+#include "report/lines.h"
+
 namespace gfx::grade::tolerance {
 
 double needed_tolerance(const ImageF& error_map, double max_fail_share) {
@@ -164,13 +166,6 @@ std::string table(const std::vector<CaseProposal>& cases) {
 
 namespace {
 
-std::vector<std::string> split_lines(const std::string& text) {
-    std::vector<std::string> lines;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-}
-
 bool is_table_header(const std::string& line) {
     const auto first = line.find_first_not_of(" \t");
     return first != std::string::npos && line[first] == '[';
@@ -271,7 +266,7 @@ std::string unified_diff(const std::vector<std::string>& lines, std::vector<Edit
 
 std::string manifest_patch(const std::string& text, const std::string& shown_path,
                            const std::vector<CaseProposal>& cases, const Settings& settings) {
-    const std::vector<std::string> lines = split_lines(text);
+    const std::vector<std::string> lines = lines_of(text);
     std::vector<Edit> edits;
     for (const CaseProposal& c : cases)
         for (const Bound& b : c.bounds) {

@@ -4,16 +4,11 @@
 #include <sstream>
 #include <vector>
 
+#include "report/lines.h"
+
 namespace gfx::grade {
 
 namespace {
-
-std::vector<std::string> lines_of(const std::string& log) {
-    std::vector<std::string> lines;
-    std::istringstream in(log);
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-}
 
 // A diagnostic's first line: FILE:LINE:COL: KIND: (GCC and Clang).
 const std::regex& diagnostic() {

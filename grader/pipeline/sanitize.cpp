@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "pipeline/compiler_log.h"
+#include "report/lines.h"
 #include "sandbox/sandbox.h"
 
 namespace gfx::grade {
@@ -44,13 +45,6 @@ bool frame_line(const std::string& line, std::string& out) {
     what = std::regex_replace(what, std::regex(R"( \([^()]*\+0x[0-9a-f]+\)$)"), "");
     out = "    #" + std::string(m[1]) + " " + what;
     return true;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-    std::vector<std::string> lines;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
 }
 
 // Where a report starts: ASan's "==PID==ERROR: ..." or UBSan's "runtime error:".
