@@ -28,7 +28,9 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <glm/common.hpp>
@@ -96,6 +98,42 @@ static_assert(sizeof(RgbF) == 3 * sizeof(float));
 inline float* channels(RgbF* p) { return &p->r; }
 inline const float* channels(const RgbF* p) { return &p->r; }
 
+// Eight floats as one value (GCC's and Clang's vector extension): an AVX2
+// register, or two SSE2 ones in the default build; Mask8 holds a comparison
+// of two (all bits set where true). Loaded and stored with memcpy, which
+// compiles to one unaligned load or store.
+typedef float Floats8 __attribute__((vector_size(8 * sizeof(float))));
+typedef std::int32_t Mask8 __attribute__((vector_size(8 * sizeof(std::int32_t))));
+// No function takes or returns one by value (the helpers below take
+// references): a 32-byte vector passed by value has another ABI with AVX
+// than without, which GCC notes and Clang refuses.
+
+// Eight pixels, r g b r g b ... in 24 floats, as one vector per channel, and
+// back: the shuffles that a loop over interleaved pixels needs, written once.
+// (GCC's own, for Reinhard's loop over c[3 i + k], took 1.4 times as long:
+// bench/hdr.)
+struct Pixels8 {
+    Floats8 r, g, b;
+};
+inline void load_pixels8(const float* c, Pixels8& p) {
+    Floats8 x0, x1, x2;  // r0 g0 b0 r1 g1 b1 r2 g2 | b2 r3 g3 b3 r4 g4 b4 r5 | g5 b5 r6 g6 b6 r7 g7 b7
+    std::memcpy(&x0, c, sizeof x0);
+    std::memcpy(&x1, c + 8, sizeof x1);
+    std::memcpy(&x2, c + 16, sizeof x2);
+    const Floats8 r = __builtin_shufflevector(x0, x1, 0, 3, 6, 9, 12, 15, 0, 0);
+    const Floats8 g = __builtin_shufflevector(x0, x1, 1, 4, 7, 10, 13, 0, 0, 0);
+    const Floats8 b = __builtin_shufflevector(x0, x1, 2, 5, 8, 11, 14, 0, 0, 0);
+    p.r = __builtin_shufflevector(r, x2, 0, 1, 2, 3, 4, 5, 10, 13);
+    p.g = __builtin_shufflevector(g, x2, 0, 1, 2, 3, 4, 8, 11, 14);
+    p.b = __builtin_shufflevector(b, x2, 0, 1, 2, 3, 4, 9, 12, 15);
+}
+// v[i] for each channel of pixel i, in the order of the 24 floats.
+inline void spread_to_channels(const Floats8& v, Floats8 out[3]) {
+    out[0] = __builtin_shufflevector(v, v, 0, 0, 0, 1, 1, 1, 2, 2);
+    out[1] = __builtin_shufflevector(v, v, 2, 3, 3, 3, 4, 4, 4, 5);
+    out[2] = __builtin_shufflevector(v, v, 5, 5, 6, 6, 6, 7, 7, 7);
+}
+
 // Natural log of a positive, normal float: x = 2^e m with m in [sqrt(1/2),
 // sqrt(2)), and log m = 2 atanh(s) = 2 (s + s^3/3 + s^5/5 + ...) with
 // s = (m - 1) / (m + 1), |s| <= 0.1716: the terms to s^9 leave an error under
@@ -135,23 +173,70 @@ HDR_FRAME_LOOP double sum_log_luminance(const RgbF* px, std::size_t n) {
     return total;
 }
 
-// Reinhard's scaling of n pixels in place (see reinhard).
+// L_d / L_w for luminance L_w (see reinhard), lane by lane for a float or a
+// Floats8: L_d / L_w = scale (1 + L / L_white^2) / (1 + L) with L = scale L_w,
+// one division, none by L_w.
+template <class F>
+void reinhard_ratio(const F& lw, float scale, float inv_white2, F& ratio) {
+    const F l = scale * lw;
+    ratio = scale * (1.0f + l * inv_white2) / (1.0f + l);
+}
+
+// Reinhard's scaling of n pixels in place (see reinhard), eight at a time.
+// Colour ratios kept: every channel scaled by L_d / L_w; black (and NaN)
+// gives black.
 HDR_FRAME_LOOP void scale_by_reinhard(RgbF* px, std::size_t n, float scale, float inv_white2) {
     float* c = channels(px);
-    for (std::size_t i = 0; i < 3 * n; i += 3) {
-        const float lw = 0.2126f * c[i] + 0.7152f * c[i + 1] + 0.0722f * c[i + 2];  // luminance()
-        const float l = scale * lw;
-        // L_d / L_w = scale (1 + L / L_white^2) / (1 + L): one division, none by L_w.
-        const float ratio = scale * (1.0f + l * inv_white2) / (1.0f + l);
-        // Colour ratios kept: every channel scaled by L_d / L_w; black (and NaN) gives black.
-        const bool lit = lw > 0.0f;
-        for (std::size_t k = 0; k < 3; ++k) c[i + k] = keep_if(lit, c[i + k] * ratio);
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8, c += 24) {
+        Pixels8 p;
+        load_pixels8(c, p);
+        const Floats8 lw = 0.2126f * p.r + 0.7152f * p.g + 0.0722f * p.b;  // luminance()
+        Floats8 ratio, lit, ratios[3], lits[3];
+        reinhard_ratio(lw, scale, inv_white2, ratio);
+        lit = __builtin_bit_cast(Floats8, lw > 0.0f);
+        spread_to_channels(ratio, ratios);
+        spread_to_channels(lit, lits);
+        for (std::size_t k = 0; k < 3; ++k) {
+            Floats8 x;
+            std::memcpy(&x, c + 8 * k, sizeof x);
+            const Mask8 scaled = __builtin_bit_cast(Mask8, x * ratios[k]) & __builtin_bit_cast(Mask8, lits[k]);  // keep_if
+            std::memcpy(c + 8 * k, &scaled, sizeof scaled);
+        }
+    }
+    for (; i < n; ++i, c += 3) {
+        const float lw = 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2];  // luminance()
+        float ratio;
+        reinhard_ratio(lw, scale, inv_white2, ratio);
+        for (std::size_t k = 0; k < 3; ++k) c[k] = keep_if(lw > 0.0f, c[k] * ratio);
     }
 }
 
-// out[i] += weight * in[i] over n floats: one tap of a separable filter over a row.
-HDR_FRAME_LOOP void add_weighted(float* out, const float* in, std::size_t n, float weight) {
-    for (std::size_t i = 0; i < n; ++i) out[i] += weight * in[i];
+// out[i] = sum over k < taps of weights[k] * rows[k][i], for i < n: one row of
+// a separable filter, each input row shifted or picked by the caller. The
+// terms are added in order of k to a sum that starts at 0, as tap by tap into
+// a zeroed row, but 64 floats at a time held in registers: each output float
+// is stored once, not once a tap.
+HDR_FRAME_LOOP void weighted_rows(float* out, const float* const* rows, const float* weights, std::size_t taps,
+                                  std::size_t n) {
+    constexpr std::size_t lanes = 8, vectors = 8, block = lanes * vectors;
+    std::size_t i = 0;
+    for (; i + block <= n; i += block) {
+        Floats8 sum[vectors];
+        for (Floats8& v : sum) v = Floats8{};
+        for (std::size_t k = 0; k < taps; ++k)
+            for (std::size_t v = 0; v < vectors; ++v) {
+                Floats8 in;
+                std::memcpy(&in, rows[k] + i + lanes * v, sizeof in);
+                sum[v] += weights[k] * in;
+            }
+        std::memcpy(out + i, sum, sizeof sum);
+    }
+    for (; i < n; ++i) {
+        float sum = 0.0f;
+        for (std::size_t k = 0; k < taps; ++k) sum += weights[k] * rows[k][i];
+        out[i] = sum;
+    }
 }
 
 }  // namespace
@@ -191,23 +276,30 @@ ImageRgbF gaussian_blur(const ImageRgbF& image, float sigma) {
     for (float& wk : weights) wk = static_cast<float>(wk / total);
 
     const int w = image.width(), h = image.height();
-    const std::size_t row_floats = 3 * static_cast<std::size_t>(w);
+    const std::size_t row_floats = 3 * static_cast<std::size_t>(w), taps = weights.size();
     // Horizontal pass into `across`, then vertical into `out`; edges clamped.
-    // Each output row is a weighted sum of shifted input rows, added a whole
-    // row at a time (in order of k, from 0: the same sum as tap by tap).
-    ImageRgbF across(w, h), out(w, h);  // start at 0
+    // Each output row is a weighted sum of input rows: for the horizontal
+    // pass the row padded by its edge pixels and shifted by k, for the
+    // vertical pass the rows above and below.
+    // (`across` is written whole before it is read: not zeroed first.)
+    const auto across = std::make_unique_for_overwrite<float[]>(row_floats * static_cast<std::size_t>(h));
+    ImageRgbF out(w, h);
     std::vector<RgbF> padded(static_cast<std::size_t>(w + 2 * radius));
+    std::vector<const float*> rows(taps);
     for (int y = 0; y < h; ++y) {
         const RgbF* row = &image.at(0, y);
-        for (int i = 0; i < w + 2 * radius; ++i)
-            padded[static_cast<std::size_t>(i)] = row[std::clamp(i - radius, 0, w - 1)];
-        for (std::size_t k = 0; k < weights.size(); ++k)
-            add_weighted(channels(&across.at(0, y)), channels(&padded[k]), row_floats, weights[k]);
+        std::fill_n(padded.begin(), radius, row[0]);
+        std::copy(row, row + w, padded.begin() + radius);
+        std::fill_n(padded.begin() + radius + w, radius, row[w - 1]);
+        for (std::size_t k = 0; k < taps; ++k) rows[k] = channels(&padded[k]);
+        weighted_rows(&across[row_floats * static_cast<std::size_t>(y)], rows.data(), weights.data(), taps, row_floats);
     }
-    for (int y = 0; y < h; ++y)
+    for (int y = 0; y < h; ++y) {
         for (int k = -radius; k <= radius; ++k)
-            add_weighted(channels(&out.at(0, y)), channels(&across.at(0, std::clamp(y + k, 0, h - 1))), row_floats,
-                         weights[static_cast<std::size_t>(k + radius)]);
+            rows[static_cast<std::size_t>(k + radius)] =
+                &across[row_floats * static_cast<std::size_t>(std::clamp(y + k, 0, h - 1))];
+        weighted_rows(channels(&out.at(0, y)), rows.data(), weights.data(), taps, row_floats);
+    }
     return out;
 }
 
@@ -221,16 +313,35 @@ ImageRgbF bright_pass(const ImageRgbF& radiance, float threshold) {
 namespace {
 
 // One row of the box-downsampled bright pass: the sum of max(0, c - threshold)
-// over `rows` full-resolution rows, column by column (a loop over whole rows,
-// which vectorises), then over each block of `scale` columns, divided by the
+// over `rows` full-resolution rows, column by column (column_sums; vectorised),
+// then (downsample_bright) over each block of `scale` columns, divided by the
 // block's pixel count: what downsample_box(bright_pass(...)) gives, summed in
 // another order.
-HDR_FRAME_LOOP void add_bright_rows(const RgbF* row, int w, int rows, float threshold, RgbF* column_sums) {
+HDR_FRAME_LOOP void sum_bright_rows(const RgbF* row, int w, int rows, float threshold, RgbF* column_sums) {
     const std::size_t n = 3 * static_cast<std::size_t>(w);
     float* sum = channels(column_sums);
-    for (int y = 0; y < rows; ++y, row += w) {
-        const float* c = channels(row);
-        for (std::size_t i = 0; i < n; ++i) sum[i] += std::max(c[i] - threshold, 0.0f);
+    const float* c = channels(row);
+    // 64 columns at a time, their sums over the rows held in registers
+    // (each row added in order, from 0: the same sums as row by row).
+    constexpr std::size_t lanes = 8, vectors = 8, block = lanes * vectors;
+    std::size_t i = 0;
+    for (; i + block <= n; i += block) {
+        Floats8 acc[vectors];
+        for (Floats8& v : acc) v = Floats8{};
+        for (int y = 0; y < rows; ++y)
+            for (std::size_t v = 0; v < vectors; ++v) {
+                Floats8 x;
+                std::memcpy(&x, c + n * static_cast<std::size_t>(y) + i + lanes * v, sizeof x);
+                x -= threshold;
+                // std::max(x, 0): 0 where x < 0, else x (NaN and -0 kept).
+                acc[v] += __builtin_bit_cast(Floats8, __builtin_bit_cast(Mask8, x) & ~(x < 0.0f));
+            }
+        std::memcpy(sum + i, acc, sizeof acc);
+    }
+    for (; i < n; ++i) {
+        float acc = 0.0f;
+        for (int y = 0; y < rows; ++y) acc += std::max(c[n * static_cast<std::size_t>(y) + i] - threshold, 0.0f);
+        sum[i] = acc;
     }
 }
 
@@ -241,8 +352,7 @@ ImageRgbF downsample_bright(const ImageRgbF& radiance, float threshold, int scal
     std::vector<RgbF> column_sums(static_cast<std::size_t>(w));
     for (int sy = 0; sy < sh; ++sy) {
         const int y0 = sy * scale, rows = std::min(h, y0 + scale) - y0;
-        std::fill(column_sums.begin(), column_sums.end(), RgbF(0.0f));
-        add_bright_rows(&radiance.at(0, y0), w, rows, threshold, column_sums.data());
+        sum_bright_rows(&radiance.at(0, y0), w, rows, threshold, column_sums.data());
         for (int sx = 0; sx < sw; ++sx) {
             const int x0 = sx * scale, x1 = std::min(w, x0 + scale);
             RgbF sum(0.0f);
@@ -254,30 +364,31 @@ ImageRgbF downsample_bright(const ImageRgbF& radiance, float threshold, int scal
 }
 
 // One small row bilinearly widened to the full width w: the horizontal half
-// of upsample_bilinear (given.cpp), with its columns and weights.
+// of upsample_bilinear (given.cpp). Full-resolution column x reads small
+// columns a and b = min(a + 1, sw - 1) with weight t on b; a never decreases
+// with x, so the columns come in runs of equal a (about `scale` long), and
+// the difference s_b - s_a is taken once per run instead of once per column.
 struct Widening {
-    std::vector<int> a, b;  // the two source columns of each full-resolution column
-    std::vector<float> t;   // and the weight of the second
-    Widening(int w, int sw, float inv_scale) : a(static_cast<std::size_t>(w)), b(a.size()), t(a.size()) {
+    std::vector<int> run_end;  // for each small column a, one past its run's last column x
+    std::vector<float> t;      // for each column x, the weight of b
+    Widening(int w, int sw, float inv_scale) : run_end(static_cast<std::size_t>(sw), 0), t(static_cast<std::size_t>(w)) {
         for (int x = 0; x < w; ++x) {
             const float sx = std::clamp((static_cast<float>(x) + 0.5f) * inv_scale - 0.5f, 0.0f,
                                         static_cast<float>(sw - 1));
-            const std::size_t i = static_cast<std::size_t>(x);
-            a[i] = static_cast<int>(sx);
-            b[i] = std::min(a[i] + 1, sw - 1);
-            t[i] = sx - static_cast<float>(a[i]);
+            const int a = static_cast<int>(sx);
+            run_end[static_cast<std::size_t>(a)] = x + 1;
+            t[static_cast<std::size_t>(x)] = sx - static_cast<float>(a);
         }
+        // The last small column may be no column's a (only a b): an empty run.
+        for (std::size_t a = 1; a < run_end.size(); ++a) run_end[a] = std::max(run_end[a], run_end[a - 1]);
     }
     void widen(const RgbF* small_row, std::vector<RgbF>& out) const {
-        const float* s = channels(small_row);
-        float* o = channels(out.data());
-        const int *pa = a.data(), *pb = b.data();
-        const float* pt = t.data();
-        for (std::size_t i = 0; i < out.size(); ++i)
-            for (std::size_t c = 0; c < 3; ++c) {
-                const float sa = s[3 * pa[i] + c], sb = s[3 * pb[i] + c];
-                o[3 * i + c] = sa + pt[i] * (sb - sa);
-            }
+        const std::size_t sw = run_end.size();
+        std::size_t x = 0;
+        for (std::size_t a = 0; a < sw; ++a) {
+            const RgbF sa = small_row[a], d = small_row[std::min(a + 1, sw - 1)] - sa;
+            for (const std::size_t end = static_cast<std::size_t>(run_end[a]); x < end; ++x) out[x] = sa + t[x] * d;
+        }
     }
 };
 
