@@ -9,10 +9,11 @@
 // buffer: add_glow), then the log-average luminance and Reinhard's operator
 // (key 0.18) of the result: linear display values, as the lab's post scene
 // computes them before the 8-bit encoding. The peer: std::memcpy of the
-// input's bytes into a buffer of the same size. Both run `runs` times; each
-// reports its median. Buffers are kept by the allocator between runs
-// (mmap off), as a renderer's frame loop keeps its targets: neither side
-// pays for fresh pages each run. add_glow and reinhard take the frame by
+// input's bytes into a buffer of the same size (the bytes the frame reads and
+// writes, on the same thread). Both run `runs` times, taking turns; each
+// reports its median, the copy also its fastest and slowest run. Buffers are
+// kept by the allocator between runs (mmap off), as a renderer's frame loop
+// keeps its targets: neither side pays for fresh pages each run. add_glow and reinhard take the frame by
 // value and work in place on it (std::move), as a frame loop would.
 #include <malloc.h>
 
@@ -66,7 +67,7 @@ int parse(const char* text, const char* flag) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    int width = 4096, height = 2048, runs = 7;
+    int width = 4096, height = 2048, runs = 11;
     for (int i = 1; i < argc; i += 2) {
         if (i + 1 >= argc) {
             std::fprintf(stderr, "bench-hdr: %s needs a value\n", argv[i]);
@@ -88,21 +89,23 @@ int main(int argc, char** argv) {
     const hdr::ImageRgbF input = hdr::make_sky(width, height);
     const std::size_t bytes = input.pixels().size() * sizeof(hdr::RgbF);
 
-    std::vector<char> copy(bytes);
-    std::vector<double> copy_wall, copy_cpu;
-    for (int r = 0; r < runs; ++r) {
-        const Clock c;
-        std::memcpy(copy.data(), input.pixels().data(), bytes);
-        copy_cpu.push_back(c.cpu_elapsed_ms());
-        copy_wall.push_back(c.wall_ms());
-    }
-
+    // The peer and the frame take turns, run by run: on a machine shared with
+    // other work, both then see the same load (all copies first, then all
+    // frames, let a change of load between the two halves move the ratio).
     // The frame a renderer hands to post-processing: a fresh copy of the
-    // input each run, made before the clock starts (it is the peer's work).
+    // input each run, made before either clock starts. Each timed part then
+    // follows a copy of the frame's size, whose written lines it may have to
+    // evict: the peer after that fresh copy, the frame after the peer.
+    std::vector<char> copy(bytes);
     hdr::ImageRgbF frame, display;
-    std::vector<double> glow_cpu, log_cpu, tone_cpu, frame_cpu, frame_wall;
+    std::vector<double> copy_wall, copy_cpu, glow_cpu, log_cpu, tone_cpu, frame_cpu, frame_wall;
     for (int r = 0; r < runs; ++r) {
         frame = input;
+        const Clock peer;
+        std::memcpy(copy.data(), input.pixels().data(), bytes);
+        copy_cpu.push_back(peer.cpu_elapsed_ms());
+        copy_wall.push_back(peer.wall_ms());
+
         const Clock c;
         hdr::ImageRgbF glowing = hdr::add_glow(std::move(frame), 1.0f, 8.0f, 0.05f, 4);
         const double glowed = c.cpu_elapsed_ms();
@@ -121,10 +124,12 @@ int main(int argc, char** argv) {
     const double copy_ms = median(copy_cpu);
     std::printf(
         "{\"bench\":\"hdr\",\"width\":%d,\"height\":%d,\"bytes\":%zu,\"runs\":%d,"
-        "\"copy_cpu_ms\":%.3f,\"copy_gb_s\":%.2f,\"frame_cpu_ms\":%.3f,\"glow_cpu_ms\":%.3f,"
+        "\"copy_cpu_ms\":%.3f,\"copy_cpu_min_ms\":%.3f,\"copy_cpu_max_ms\":%.3f,\"copy_gb_s\":%.2f,"
+        "\"frame_cpu_ms\":%.3f,\"glow_cpu_ms\":%.3f,"
         "\"log_average_cpu_ms\":%.3f,\"reinhard_cpu_ms\":%.3f,\"ratio_cpu\":%.2f,\"copy_wall_ms\":%.3f,\"frame_wall_ms\":%.3f,"
         "\"ratio_wall\":%.2f}\n",
-        width, height, bytes, runs, copy_ms, 2e-6 * static_cast<double>(bytes) / copy_ms, median(frame_cpu),
+        width, height, bytes, runs, copy_ms, *std::min_element(copy_cpu.begin(), copy_cpu.end()),
+        *std::max_element(copy_cpu.begin(), copy_cpu.end()), 2e-6 * static_cast<double>(bytes) / copy_ms, median(frame_cpu),
         median(glow_cpu), median(log_cpu), median(tone_cpu), median(frame_cpu) / copy_ms, median(copy_wall), median(frame_wall),
         median(frame_wall) / median(copy_wall));
     return 0;
