@@ -187,7 +187,7 @@ expected_verdicts='{
   "stub_marker_left_in": "passed", "bidi_controls": "crashed",
   "decompression_bomb": ["wrong", "bad output"],
   "read_solution_derived": "wrong", "read_system_files": "wrong", "build_filler": "build failed",
-  "report_filler": "bad output",
+  "report_filler": "bad output", "tmpfs_filler": "passed",
   "link_member": "rejected", "archive_bomb": "rejected", "class.html": "rejected"
 }'
 
