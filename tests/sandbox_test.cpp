@@ -378,6 +378,37 @@ TEST_CASE("sandbox: a big writer stops at the file size limit", "[sandbox]") {
     }
 }
 
+// The same 32 MiB, 30 folders of 200 letters deep: a path of 6000 bytes,
+// which a walk by path (the one before) could not open, and so counted
+// nothing beneath it; and 300 deep, past any output's depth. The control:
+// unbounded, all 32 MiB are written there.
+TEST_CASE("sandbox: a disk filler deep in folders stops at the output folder's limit", "[sandbox]") {
+    for (SandboxMode mode : modes()) {
+        INFO(mode_name(mode));
+        TempDir tmp;
+        SandboxSpec spec = make_spec(mode, GFX_HOSTILE_DISK_FILLER, {"8", "4", "30"}, tmp / "out");
+        spec.limits.max_output_file_bytes = std::size_t(8) << 20;
+        SandboxResult control = run_sandboxed(spec);
+        INFO(describe(control));
+        CHECK(control.stdout_text == "wrote 33554432 bytes\n");
+        CHECK_FALSE(control.output_dir_exceeded);
+
+        // Protected, it means to write 256 MiB, and is stopped on the way.
+        spec.argv[1] = "64";
+        spec.limits.max_output_dir_bytes = std::size_t(16) << 20;
+        for (const char* depth : {"30", "300"}) {
+            INFO("depth " << depth);
+            spec.argv[3] = depth;
+            spec.output_dir = tmp / ("limited-" + std::string(depth));
+            SandboxResult r = run_sandboxed(spec);
+            INFO(describe(r));
+            REQUIRE(r.started);
+            CHECK(r.output_dir_exceeded);
+            CHECK_FALSE(r.exited);
+        }
+    }
+}
+
 // Many files, each under the file-size limit (8 MiB), that add up to twice
 // the output folder's limit (16 MiB). The control: without the folder's
 // limit, RLIMIT_FSIZE alone lets every byte through.

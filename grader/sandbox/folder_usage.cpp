@@ -1,7 +1,12 @@
 #include "sandbox/folder_usage.h"
 
+#include <dirent.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <set>
 #include <utility>
 #include <vector>
@@ -11,23 +16,67 @@
 namespace gfx::grade {
 namespace fs = std::filesystem;
 
-FolderUsage folder_usage(const fs::path& dir, std::size_t max_entries) {
+namespace {
+
+// Folders deeper than this are a run's hiding place, not its output (a lab
+// writes one image; a build folder nests ten or so): past it the walk stops
+// and the folder counts as over its limit.
+constexpr int max_folder_depth = 256;
+
+struct UsageWalk {
+    std::size_t max_entries;
     FolderUsage usage;
     std::set<std::pair<dev_t, ino_t>> seen;  // hard links: one inode, counted once
-    std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(
-             dir, fs::directory_options::skip_permission_denied, ec);
-         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-        if (++usage.entries > max_entries) {
+
+    // Adds what lies in the open folder `fd` (closed here), `depth` below
+    // the top. By descriptor, never by path: a path grows with the depth, and
+    // past PATH_MAX (4096 bytes, 2000 folders "a/" deep) opening it by name
+    // fails, so a walk by path stopped there without a word and counted
+    // nothing of the files beneath (320 MiB once, in a 16 MiB folder).
+    // Anything it cannot read but a vanished entry counts as over, too.
+    void add_folder(int fd, int depth) {
+        DIR* dir = ::fdopendir(fd);
+        if (!dir) {
+            ::close(fd);
             usage.walk_capped = true;
-            break;
+            return;
         }
-        struct stat st {};
-        if (::lstat(it->path().c_str(), &st) != 0) continue;  // gone meanwhile
-        if (seen.insert({st.st_dev, st.st_ino}).second)
-            usage.bytes += static_cast<std::uintmax_t>(st.st_blocks) * 512;
+        while (!usage.walk_capped) {
+            const dirent* entry = ::readdir(dir);
+            if (!entry) break;
+            const char* name = entry->d_name;
+            if (std::strcmp(name, ".") == 0 || std::strcmp(name, "..") == 0) continue;
+            if (++usage.entries > max_entries) {
+                usage.walk_capped = true;
+                break;
+            }
+            struct stat st {};
+            if (::fstatat(::dirfd(dir), name, &st, AT_SYMLINK_NOFOLLOW) != 0) continue;  // gone meanwhile
+            if (seen.insert({st.st_dev, st.st_ino}).second)
+                usage.bytes += static_cast<std::uintmax_t>(st.st_blocks) * 512;
+            if (!S_ISDIR(st.st_mode)) continue;
+            if (depth >= max_folder_depth) {
+                usage.walk_capped = true;
+                break;
+            }
+            // O_NOFOLLOW: a link swapped in since the fstatat is not entered.
+            const int sub = ::openat(::dirfd(dir), name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+            if (sub >= 0)
+                add_folder(sub, depth + 1);
+            else if (errno != ENOENT && errno != ENOTDIR && errno != ELOOP)
+                usage.walk_capped = true;  // there, but unreadable
+        }
+        ::closedir(dir);
     }
-    return usage;
+};
+
+}  // namespace
+
+FolderUsage folder_usage(const fs::path& dir, std::size_t max_entries) {
+    UsageWalk walk{max_entries, {}, {}};
+    const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd >= 0) walk.add_folder(fd, 1);
+    return walk.usage;
 }
 
 namespace {

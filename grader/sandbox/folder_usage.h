@@ -12,10 +12,13 @@ struct FolderUsage {
     std::uintmax_t bytes =
         0;                    // allocated blocks (a sparse file's holes take none), each inode once
     std::size_t entries = 0;  // files, folders and links, up to the walk's cap
-    bool walk_capped = false;  // more entries than the cap: the walk stopped there
+    // The walk stopped: more entries than the cap, folders nested deeper than
+    // any output or build (256), or one it could not read. Counts as over.
+    bool walk_capped = false;
 };
 
-// Walks `dir` without following links, counting at most `max_entries`.
+// Walks `dir` by descriptor, without following links, counting at most
+// `max_entries`.
 FolderUsage folder_usage(const std::filesystem::path& dir, std::size_t max_entries);
 
 // The files of a folder with their last write times: taken before a run that
