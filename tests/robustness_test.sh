@@ -95,6 +95,12 @@ make_class() {
     mkdir -p "$scratch/link_member" && rm -rf "$scratch/link_member/fixture"
     ln -s ../../solutions/fixture "$scratch/link_member/fixture"
     tar -C "$scratch/link_member" -cf "$class/link_member.tar" fixture
+    # An archive whose link member's target holds terminal escapes (retitle,
+    # clear the screen): rejected, and the message that quotes the target
+    # must not carry them to the terminal (checked in hostile_batch).
+    rm -rf "$scratch/terminal_escapes" && mkdir -p "$scratch/terminal_escapes/fixture"
+    ln -s "$(printf 'x\033]0;gfx-grade\007\033[2J')" "$scratch/terminal_escapes/fixture/shade.cpp"
+    tar -C "$scratch/terminal_escapes" -cf "$class/terminal_escapes.tar" fixture
     # An archive bomb: the solution beside 96 MiB of zeros, packed a thousand
     # to one; unpacked, it would score full marks (its control, in
     # hostile_batch: its members add up to more than its unpacked limit).
@@ -188,7 +194,8 @@ expected_verdicts='{
   "decompression_bomb": ["wrong", "bad output"],
   "read_solution_derived": "wrong", "read_system_files": "wrong", "build_filler": "build failed",
   "report_filler": "bad output", "tmpfs_filler": "passed",
-  "link_member": "rejected", "archive_bomb": "rejected", "class.html": "rejected"
+  "link_member": "rejected", "archive_bomb": "rejected", "terminal_escapes": "rejected",
+  "class.html": "rejected"
 }'
 
 check_results() {  # check_results OUT_DIR
@@ -203,7 +210,8 @@ if set(rows) != set(expected):
     bad.append(f"class.csv: rows {sorted(set(rows) ^ set(expected))} missing or unexpected")
 for name, why in {"link_member": "fixture is a link (symbolic, to ../../solutions/fixture)",
                   "class.html": "may not be named class.html",
-                  "archive_bomb": "it unpacks to more than"}.items():
+                  "archive_bomb": "it unpacks to more than",
+                  "terminal_escapes": "fixture/shade.cpp is a link (symbolic, to x"}.items():
     row = rows.get(name, {})
     if row.get("status") != "rejected" or why not in row.get("note", "") or float(row.get("score", 1)) != 0:
         bad.append(f"{name}: not a rejected row naming why ({why}): {row}")
@@ -326,6 +334,14 @@ hostile_batch)
     # which scored full marks above.
     cmp -s "$class/symlink_to_solutions/fixture/shade.cpp" "$src/tests/fixture_lab/solutions/fixture/shade.cpp" ||
         fail "symlink_to_solutions's link does not reach the solution"
+    # terminal_escapes graded alone: refused (exit 2), its message printed
+    # without the escapes; the control: the member's target holds them.
+    "$grader" grade "$class/terminal_escapes.tar" "${fixture[@]}" --out "$scratch/escapes" >/dev/null 2>"$scratch/escapes.err"
+    [[ $? == 2 ]] && grep -q "is a link (symbolic, to x" "$scratch/escapes.err" ||
+        fail "terminal_escapes was not refused naming its link: $(head -c 300 "$scratch/escapes.err")"
+    ! grep -q $'\033' "$scratch/escapes.err" || fail "the grader printed a submission's terminal escapes"
+    tar -tvf "$class/terminal_escapes.tar" --quoting-style=literal | grep -q $'\033' ||
+        fail "terminal_escapes's link target holds no escape"
     # The control of archive_bomb: its members add up to more than the limit
     # it was rejected at (64 MiB and 16 times its size), so an unpacker
     # without it would have written them all.

@@ -71,7 +71,7 @@ void grade_into_folder(BatchRun& run, const fs::path& submission) {
             // No folder of its own to hold a report: its row only.
             std::lock_guard lock_rows(run.mutex);
             run.unsaved.push_back(rejected_result(submission, name, problem));
-            std::cerr << "gfx-grade: " << name << ": " << problem << "\n";
+            std::cerr << "gfx-grade: " << terminal_lines(name + ": " + problem) << "\n";
             throw Rejected{};
         }
         fs::remove_all(partial, ec);
@@ -94,7 +94,7 @@ void grade_into_folder(BatchRun& run, const fs::path& submission) {
     } catch (const std::exception& ex) {
         ++run.faults;
         std::lock_guard lock(run.mutex);
-        std::cerr << "gfx-grade: " << name << ": " << ex.what() << "\n";
+        std::cerr << "gfx-grade: " << terminal_lines(name + ": " + ex.what()) << "\n";
     }
     std::lock_guard lock(run.mutex);
     if (run.bar)

@@ -27,6 +27,7 @@
 
 #include "cli/commands.h"
 #include "cli/diff_command.h"
+#include "report/report.h"
 
 namespace {
 
@@ -174,19 +175,22 @@ int main(int argc, char** argv) {
         std::cerr << "gfx-grade: " << e.what() << " (see --help)\n";
         return gfx::exit_code::bad_input;
     }
+    // A message may quote what a submission named (an archive member, a
+    // link's target): printed with its control characters replaced, so that
+    // it cannot retitle, clear or recolour the instructor's terminal.
     try {
         return dispatch(subcommands, flags);
     } catch (const gfx::InputError& e) {
-        std::cerr << "gfx-grade: " << e.what() << "\n";
+        std::cerr << "gfx-grade: " << g::terminal_lines(e.what()) << "\n";
         return g::exit_status::bad_input;
     } catch (const g::GraderFault& e) {
-        std::cerr << "gfx-grade: grader fault: " << e.what() << "\n";
+        std::cerr << "gfx-grade: grader fault: " << g::terminal_lines(e.what()) << "\n";
         return g::exit_status::grader_fault;
     } catch (const g::IsolationUnavailable& e) {
-        std::cerr << "gfx-grade: " << e.what() << "\n";
+        std::cerr << "gfx-grade: " << g::terminal_lines(e.what()) << "\n";
         return g::exit_status::grader_fault;
     } catch (const std::exception& e) {
-        std::cerr << "gfx-grade: internal error: " << e.what() << "\n";
+        std::cerr << "gfx-grade: internal error: " << g::terminal_lines(e.what()) << "\n";
         return g::exit_status::grader_fault;
     }
 }

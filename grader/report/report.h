@@ -51,6 +51,11 @@ std::optional<Verdict> verdict_from_name(std::string_view name);
 // malformed) becomes U+FFFD, and so does every bidi control. Valid input
 // without bidi controls comes back unchanged.
 std::string sanitize_utf8(std::string_view text);
+// `text` safe to print to a terminal, its line breaks kept: every other
+// control character (ESC, BEL, C1), bidi control and malformed byte becomes
+// U+FFFD. For the grader's messages, which quote what a submission named
+// (an archive member, a link's target).
+std::string terminal_lines(std::string_view text);
 // Escapes for XML 1.0 text and attribute values (quotes, <, >, &; tab, CR and
 // LF as character references so attribute normalisation keeps them). Input
 // goes through sanitize_utf8 first, and characters XML 1.0 forbids (C0

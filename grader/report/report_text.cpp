@@ -111,6 +111,21 @@ std::string terminal_safe(std::string_view text) {
     return out;
 }
 
+}  // namespace detail
+
+std::string terminal_lines(std::string_view text) {
+    std::string out;
+    for (std::size_t at = 0; at <= text.size();) {
+        const std::size_t end = std::min(text.find('\n', at), text.size());
+        out += detail::terminal_safe(text.substr(at, end - at));
+        if (end < text.size()) out += '\n';
+        at = end + 1;
+    }
+    return out;
+}
+
+namespace detail {
+
 std::size_t display_width(std::string_view text) {
     std::size_t width = 0;
     for (std::size_t pos = 0; pos < text.size();) {
