@@ -30,6 +30,7 @@ TEST_CASE("julia: the solution is not built here (a student release)", "[julia][
 #include "julia_render.h"
 #include "julia_sweep.h"
 #include "scenes.h"
+#include "window_interop.h"
 
 namespace {
 
@@ -376,6 +377,48 @@ TEST_CASE("julia: on a GPU, the images match the CPU's within each case's tolera
     fresh.render_to_image(s);
     CHECK(fresh.volume_builds() == 2);
     CHECK(gfx::todos_reached().empty());
+}
+
+// The display path (window_interop.cu) through an offscreen EGL context on
+// the GPU: the frames read back from the framebuffer equal the GPU's own
+// images (the interop path only moves pixels) and the CPU's within the
+// marched cases' tolerance; a camera move keeps the volume.
+TEST_CASE("julia: on a GPU, the CUDA-OpenGL interop frames (EGL) match the CPU's", "[julia][gpu]") {
+    std::string why;
+    if (!gpu_available(&why)) {
+        WARN("no GPU here (" << why << "): the interop test runs on a GPU machine (bench/julia/run_on_gpu.sh)");
+        return;
+    }
+    gfx::RenderRequest r;
+    r.width = 96;
+    r.height = 72;
+    r.params.set("mode", "volume");
+    r.params.set("volume", "48");
+    InteropRun run;
+    try {
+        run = run_interop(r, InteropSurface::headless, 3, 20.0f);
+    } catch (const InteropUnavailable& e) {
+        WARN("no OpenGL context on the GPU here (" << e.what() << ")");
+        return;
+    }
+    INFO("OpenGL renderer " << run.gl_renderer);
+    REQUIRE(run.frames.size() == 3);
+    GpuRenderer gpu;
+    for (std::size_t f = 0; f < run.frames.size(); ++f) {
+        const gfx::ImageRgba8 cpu = CpuRenderer().render(run.settings[f]), own = gpu.render_to_image(run.settings[f]);
+        REQUIRE(run.frames[f].width() == cpu.width());
+        REQUIRE(run.frames[f].height() == cpu.height());
+        long long over = 0, unequal = 0;
+        for (std::size_t i = 0; i < cpu.pixels().size(); ++i) {
+            const gfx::Rgba8 &p = cpu.pixels()[i], &q = run.frames[f].pixels()[i], &o = own.pixels()[i];
+            over += std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)}) > 4;
+            unequal += o.r != q.r || o.g != q.g || o.b != q.b || o.a != q.a;
+        }
+        INFO("frame " << f);
+        CHECK(unequal == 0);
+        CHECK(double(over) / double(cpu.pixels().size()) <= 0.02);
+    }
+    CHECK(run.volume_builds == 1);
 }
 
 #endif

@@ -162,6 +162,11 @@ __global__ void volume_iterations(Fractal f, VolumeGrid g, bool strided, unsigne
 struct FrameCount {
     double calls = 0, iterations = 0, pixels = 0;
     double simt_flops = 0;  // each warp of a 16x16 block at its slowest lane's FLOPs, times 32
+    // The heaviest warp's FLOPs (32 x its slowest lane): a warp issues at most
+    // one instruction a cycle on one of an SM's 4 schedulers, so no schedule
+    // ends before that warp has run at a quarter of one SM's rate.
+    double heaviest_warp_flops = 0;
+    std::vector<float> pixel_flops;  // per pixel, row-major (the tile orders below)
     double flops() const {
         return iterations * flops_per_iteration + calls * (flops_per_call + flops_per_step) + pixels * flops_per_pixel;
     }
@@ -195,12 +200,16 @@ FrameCount count_direct_frame(const FrameSettings& s) {
         const long long k = static_cast<long long>(row) * w + x;
         return double(i[k]) * flops_per_iteration + double(c[k]) * (flops_per_call + flops_per_step) + flops_per_pixel;
     };
+    out.pixel_flops.resize(static_cast<std::size_t>(n));
+    for (int row = 0; row < h; ++row)
+        for (int x = 0; x < w; ++x) out.pixel_flops[static_cast<std::size_t>(row) * w + x] = float(pixel_flops(x, row));
     for (int by = 0; by < h; by += 16)
         for (int bx = 0; bx < w; bx += 16)
             for (int r = 0; r < 16; r += 2) {
                 double slowest = 0;
                 for (int lane = 0; lane < 32; ++lane) slowest = std::max(slowest, pixel_flops(bx + lane % 16, by + r + lane / 16));
                 out.simt_flops += 32 * slowest;
+                out.heaviest_warp_flops = std::max(out.heaviest_warp_flops, 32 * slowest);
             }
     cudaFree(calls);
     cudaFree(its);
@@ -308,6 +317,91 @@ __global__ void volume_kernel_bench(GpuTexture3D t, View view, RenderSettings s,
     render_thread(ThreadIndex::current(), VolumeField<GpuTexture3D>{t}, view, s, pixels);
 }
 
+// The direct march with the blocks taken in another order: block i of a 1D
+// launch renders tile order[i]. The hardware starts blocks in index order; in
+// raster order the tiles over the set, whose rays run longest, start midway
+// and trail the frame. Taken first, their latency overlaps the light tiles'.
+__global__ void direct_kernel_ordered(Fractal f, View view, RenderSettings s, const uint2* order,
+                                      std::uint32_t* pixels) {
+    ThreadIndex t = ThreadIndex::current();
+    const uint2 tile = order[blockIdx.x];
+    t.block = {tile.x, tile.y, 0};
+    render_thread(t, DirectField{f}, view, s, pixels);
+}
+
+double median(std::vector<double> v);
+
+// Tiles of b x b pixels, in raster order, centre first (by the tile centre's
+// distance from the image's: a guess that needs no counts) or heaviest first
+// (by the FLOPs the counting kernel found in each: the previous frame's costs,
+// which an interactive viewer has).
+std::vector<uint2> tile_order(const FrameCount& count, int w, int h, unsigned b, const std::string& how) {
+    const unsigned tx = (unsigned(w) + b - 1) / b, ty = (unsigned(h) + b - 1) / b;
+    std::vector<uint2> tiles;
+    std::vector<double> key;
+    for (unsigned y = 0; y < ty; ++y)
+        for (unsigned x = 0; x < tx; ++x) {
+            tiles.push_back(make_uint2(x, y));
+            double cost = 0;
+            for (unsigned r = y * b; r < std::min(unsigned(h), (y + 1) * b); ++r)
+                for (unsigned c = x * b; c < std::min(unsigned(w), (x + 1) * b); ++c)
+                    cost += count.pixel_flops[std::size_t(r) * w + c];
+            const double dx = (x + 0.5) * b - 0.5 * w, dy = (y + 0.5) * b - 0.5 * h;
+            key.push_back(how == "heaviest first" ? -cost : how == "centre first" ? dx * dx + dy * dy : 0.0);
+        }
+    std::vector<std::size_t> index(tiles.size());
+    for (std::size_t i = 0; i < index.size(); ++i) index[i] = i;
+    std::stable_sort(index.begin(), index.end(), [&](std::size_t a, std::size_t c) { return key[a] < key[c]; });
+    std::vector<uint2> out;
+    for (std::size_t i : index) out.push_back(tiles[i]);
+    return out;
+}
+
+// The 1920x1080 direct frame in three tile orders at two block sizes: the same
+// pixels (checked against raster order's) in a different start order.
+nlohmann::json time_tile_orders(const FrameSettings& s, const FrameCount& count, double floor_ms, bool quick) {
+    nlohmann::json rows = nlohmann::json::array();
+    const int w = s.view.width, h = s.view.height;
+    std::uint32_t *pixels = nullptr, *reference = nullptr;
+    JULIA_CUDA_CHECK(cudaMalloc(&pixels, std::size_t(w) * h * 4));
+    JULIA_CUDA_CHECK(cudaMalloc(&reference, std::size_t(w) * h * 4));
+    std::vector<std::uint32_t> a(std::size_t(w) * h), b(a.size());
+    for (unsigned size : {16u, 8u}) {
+        for (const std::string how : {"raster", "centre first", "heaviest first"}) {
+            const std::vector<uint2> order = tile_order(count, w, h, size, how);
+            uint2* dev = nullptr;
+            JULIA_CUDA_CHECK(cudaMalloc(&dev, order.size() * sizeof(uint2)));
+            JULIA_CUDA_CHECK(cudaMemcpy(dev, order.data(), order.size() * sizeof(uint2), cudaMemcpyHostToDevice));
+            CudaTimer timer;
+            std::vector<double> times;
+            for (int run = 0; run < (quick ? 4 : 12); ++run) {
+                timer.start();
+                direct_kernel_ordered<<<unsigned(order.size()), dim3(size, size)>>>(s.fractal, s.view, s.render, dev,
+                                                                                   how == "raster" ? reference : pixels);
+                JULIA_CUDA_CHECK(cudaGetLastError());
+                timer.stop();
+                const double ms = timer.milliseconds();
+                if (run > 0) times.push_back(ms);
+            }
+            JULIA_CUDA_CHECK(cudaFree(dev));
+            bool same = true;
+            if (how != "raster") {
+                JULIA_CUDA_CHECK(cudaMemcpy(a.data(), reference, a.size() * 4, cudaMemcpyDeviceToHost));
+                JULIA_CUDA_CHECK(cudaMemcpy(b.data(), pixels, b.size() * 4, cudaMemcpyDeviceToHost));
+                same = a == b;
+            }
+            const double ms = median(times);
+            std::printf("%-16s %2ux%-2u %-14s %8.3f %10.3f %8.2f%s\n", "direct, order", size, size, how.c_str(), ms,
+                        floor_ms, ms / floor_ms, same ? "" : "  PIXELS DIFFER");
+            rows.push_back({{"block", std::to_string(size) + "x" + std::to_string(size)}, {"order", how}, {"ms", ms},
+                            {"same_pixels", same}});
+        }
+    }
+    JULIA_CUDA_CHECK(cudaFree(pixels));
+    JULIA_CUDA_CHECK(cudaFree(reference));
+    return rows;
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
@@ -323,9 +417,84 @@ FrameSettings hd_frame(bool volume, int n, int width = 1920, int height = 1080) 
     return frame_settings(r);
 }
 
-}  // namespace
+// One frame read back from an interop context against a reference image: the
+// largest channel difference and the share of pixels more than `tolerance` apart.
+struct Difference {
+    int worst = 0;
+    double share = 0;
+};
+Difference difference(const gfx::ImageRgba8& a, const gfx::ImageRgba8& b, int tolerance) {
+    Difference d;
+    long long over = 0;
+    for (std::size_t i = 0; i < a.pixels().size(); ++i) {
+        const gfx::Rgba8 &p = a.pixels()[i], &q = b.pixels()[i];
+        const int m = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+        d.worst = std::max(d.worst, m);
+        over += m > tolerance;
+    }
+    d.share = double(over) / double(a.pixels().size());
+    return d;
+}
 
-int main(int argc, char** argv) {
+// --interop: the CUDA-OpenGL path (window_interop.cu) in a GLFW window and in
+// an EGL pbuffer. Each frame read back from the context is compared with the
+// CPU's render of the same settings (the marched cases' tolerance: 4 steps,
+// at most 2 % of the pixels over) and with the GPU's own image (which it
+// must equal: the interop path only moves the pixels). A window that cannot
+// open (Xvfb has no NVIDIA GLX) is reported in one line; the EGL path must pass.
+int interop_check() {
+    int failures = 0;
+    nlohmann::json out;
+    for (const InteropSurface surface : {InteropSurface::window, InteropSurface::headless}) {
+        const char* where = surface == InteropSurface::window ? "window" : "egl";
+        for (const char* mode : {"direct", "volume"}) {
+            gfx::RenderRequest r;
+            r.width = 320;
+            r.height = 240;
+            r.params.set("mode", mode);
+            r.params.set("volume", "64");
+            InteropRun run;
+            try {
+                run = run_interop(r, surface, 4, 15.0f);
+            } catch (const InteropUnavailable& e) {
+                std::printf("interop %s: unavailable: %s\n", where, e.what());
+                out[where]["unavailable"] = e.what();
+                failures += surface == InteropSurface::headless;
+                break;
+            }
+            std::printf("interop %s %s: OpenGL renderer %s\n", where, mode, run.gl_renderer.c_str());
+            out[where]["renderer"] = run.gl_renderer;
+            GpuRenderer gpu;
+            for (std::size_t f = 0; f < run.frames.size(); ++f) {
+                const gfx::ImageRgba8 cpu = CpuRenderer().render(run.settings[f]);
+                const gfx::ImageRgba8 own = gpu.render_to_image(run.settings[f]);
+                const gfx::ImageRgba8& got = run.frames[f];
+                if (got.width() != cpu.width() || got.height() != cpu.height()) {
+                    std::printf("interop %s %s frame %zu: framebuffer %dx%d, image %dx%d FAIL\n", where, mode, f,
+                                got.width(), got.height(), cpu.width(), cpu.height());
+                    ++failures;
+                    continue;
+                }
+                const Difference c = difference(got, cpu, 4), g = difference(got, own, 0);
+                const bool ok = c.share <= 0.02 && g.worst == 0;
+                failures += ok ? 0 : 1;
+                std::printf("interop %s %s frame %zu: vs CPU max %d, share over 4 %.4f (allowed 0.02); vs the GPU's "
+                            "own image max %d (must be 0) %s\n",
+                            where, mode, f, c.worst, c.share, g.worst, ok ? "ok" : "FAIL");
+                out[where][mode]["frames"].push_back({{"cpu_max", c.worst}, {"cpu_share", c.share}, {"gpu_max", g.worst}});
+            }
+            std::printf("interop %s %s: %d frames, volume builds %d (camera moves only: 1 for volume)\n", where, mode,
+                        int(run.frames.size()), run.volume_builds);
+            out[where][mode]["volume_builds"] = run.volume_builds;
+            if (std::string(mode) == "volume" && run.volume_builds != 1) ++failures;
+        }
+    }
+    out["passed"] = failures == 0;
+    std::printf("interop: %s\n%s\n", failures ? "FAILED" : "passed", out.dump().c_str());
+    return failures ? 1 : 0;
+}
+
+int bench(int argc, char** argv) {
     std::string manifest_path;
     bool quick = false, interop = false;
     for (int i = 1; i < argc; ++i) {
@@ -342,47 +511,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench-julia: %s\n", why.c_str());
         return 2;
     }
-    if (interop) {
-        // The CUDA-OpenGL window: frames read back from the window against
-        // the CPU's render of the same settings (the lab's tolerance for marched cases).
-        int failures = 0;
-        for (const char* mode : {"direct", "volume"}) {
-            gfx::RenderRequest r;
-            r.width = 320;
-            r.height = 240;
-            r.params.set("mode", mode);
-            r.params.set("volume", "64");
-            const InteropRun run = run_interop_window(r, 4, 15.0f);
-            for (std::size_t f = 0; f < run.frames.size(); ++f) {
-                const gfx::ImageRgba8 cpu = CpuRenderer().render(run.settings[f]);
-                const gfx::ImageRgba8& win = run.frames[f];
-                if (win.width() != cpu.width() || win.height() != cpu.height()) {
-                    std::printf("interop %s frame %zu: window %dx%d, image %dx%d\n", mode, f, win.width(),
-                                win.height(), cpu.width(), cpu.height());
-                    ++failures;
-                    continue;
-                }
-                long long over = 0;
-                int worst = 0;
-                for (std::size_t i = 0; i < cpu.pixels().size(); ++i) {
-                    const gfx::Rgba8 &p = cpu.pixels()[i], &q = win.pixels()[i];
-                    const int d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
-                    worst = std::max(worst, d);
-                    if (d > 4) ++over;
-                }
-                const double share = double(over) / double(cpu.pixels().size());
-                const bool ok = share <= 0.02;
-                failures += ok ? 0 : 1;
-                std::printf("interop %s frame %zu: max %d, share over 4: %.4f (allowed 0.02) %s\n", mode, f, worst,
-                            share, ok ? "ok" : "FAIL");
-            }
-            std::printf("interop %s: %d frames, volume builds %d (camera moves only: 1 for volume)\n", mode,
-                        int(run.frames.size()), run.volume_builds);
-            if (std::string(mode) == "volume" && run.volume_builds != 1) ++failures;
-        }
-        std::printf("interop: %s\n", failures ? "FAILED" : "passed");
-        return failures ? 1 : 0;
-    }
+    if (interop) return interop_check();
     nlohmann::json out;
     cudaDeviceProp prop{};
     JULIA_CUDA_CHECK(cudaGetDeviceProperties(&prop, 0));
@@ -454,6 +583,7 @@ int main(int argc, char** argv) {
         const double flops = volume ? count.calls * (flops_per_step + 20) + count.pixels * flops_per_pixel : count.flops();
         const double floor_ms = flops / (tflops * 1e12) * 1e3;
         const double simt_floor_ms = count.simt_flops / (tflops * 1e12) * 1e3;
+        const double warp_floor_ms = count.heaviest_warp_flops / (tflops * 1e12 / (4.0 * prop.multiProcessorCount)) * 1e3;
         std::uint32_t* pixels = nullptr;
         JULIA_CUDA_CHECK(cudaMalloc(&pixels, 1920 * 1080 * 4));
         // The volume's texture: one more build through a renderer we can reach.
@@ -494,6 +624,9 @@ int main(int argc, char** argv) {
                                                          {"times", rows}};
         if (!volume) {
             out["frame_direct"]["simt_floor_ms"] = simt_floor_ms;
+            out["frame_direct"]["heaviest_warp_ms"] = warp_floor_ms;
+            out["frame_direct"]["tile_orders"] = time_tile_orders(s, count, floor_ms, quick);
+            std::printf("%-16s the heaviest warp alone at one scheduler's full FP32 rate: %.3f ms\n", "", warp_floor_ms);
             std::printf("%-16s %.3g estimator calls, %.3g iterations, %.3g FLOPs per frame; SIMT floor (16x16 "
                         "blocks, each warp at its slowest pixel) %.3f ms\n",
                         "", count.calls, count.iterations, flops, simt_floor_ms);
@@ -647,4 +780,15 @@ int main(int argc, char** argv) {
     }
     std::printf("\n%s\n", out.dump().c_str());
     return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return bench(argc, argv);
+    } catch (const std::exception& e) {  // a failed CUDA or OpenGL call: its message, not an abort
+        std::fprintf(stderr, "bench-julia: %s\n", e.what());
+        return 1;
+    }
 }
