@@ -4,6 +4,7 @@
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
+#include "sandbox/run_uid.h"
 #include "sandbox/sandbox.h"
 #include <signal.h>
 #include <sys/socket.h>
@@ -15,6 +16,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -499,6 +501,29 @@ TEST_CASE("sandbox: writes outside the output folder fail and change nothing", "
         CHECK_FALSE(fs::exists("/etc/gfx-planted-by-a-run"));  // /etc is not the run's either
         CHECK(slurp(out / "allowed.txt") == "pwned\n");
     }
+}
+
+// A run's uid (run_uid.h) is never one that a run still in flight holds,
+// however many runs come and go meanwhile. The control: the counter alone
+// (run number % 1000, before) handed the held one out again every 1000 runs.
+TEST_CASE("sandbox: no two runs in flight share a uid", "[sandbox]") {
+    using gfx::grade::RunUidSlot;
+    const RunUidSlot held;  // a long build, say
+    REQUIRE(held.ok());
+    int again = 0, by_counter_again = 0;
+    for (unsigned run = 1; run <= 2500; ++run) {
+        const RunUidSlot slot;
+        REQUIRE(slot.ok());
+        again += slot.slot() == held.slot();
+        by_counter_again += (held.slot() + run) % RunUidSlot::count == held.slot();
+    }
+    CHECK(again == 0);
+    CHECK(by_counter_again == 2);
+    // With every slot held, the next run gets none (and is refused).
+    std::vector<std::unique_ptr<RunUidSlot>> all;
+    for (unsigned i = 1; i < RunUidSlot::count; ++i) all.push_back(std::make_unique<RunUidSlot>());
+    CHECK(std::all_of(all.begin(), all.end(), [](const auto& s) { return s->ok(); }));
+    CHECK_FALSE(RunUidSlot().ok());
 }
 
 // bubblewrap's /dev is a tmpfs of its own, in memory and of no size: a run

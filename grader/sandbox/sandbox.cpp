@@ -18,6 +18,7 @@
 #include <gfx/files.h>
 
 #include "sandbox/folder_usage.h"
+#include "sandbox/run_uid.h"
 #include "sandbox/system_files.h"
 #include "sandbox/tree_cpu.h"
 
@@ -37,7 +38,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -50,8 +50,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-std::atomic<unsigned> g_run_counter{0};
 
 // A /proc or cgroup file, read to its end; "" when it is not there (no
 // cgroup, an older kernel) or cannot be read.
@@ -1343,15 +1341,17 @@ SandboxResult run_with(const SandboxSpec& spec, const Probe& probe) {
     RunPaths paths;
     if (std::string problem = resolve_paths(spec, paths); !problem.empty()) return fail_early(result, problem);
 
-    const unsigned run_number = g_run_counter.fetch_add(1);
+    // Held until the run's last process is gone (declared before the cgroup).
+    const RunUidSlot slot;
+    if (!slot.ok()) return fail_early(result, "more than 1000 runs at once in one grader");
     ChildPlan plan;
     plan.parent = ::getpid();
     // A root bwrap (no unprivileged user namespaces) needs its privileges.
     plan.drop_uid = !trusted && probe.root && !(bwrap && probe.bwrap_as_root);
-    // One uid per run (of this grader process), so that RLIMIT_NPROC, which
+    // One uid per run in flight (run_uid.h), so that RLIMIT_NPROC, which
     // counts per uid, is not shared between runs graded in parallel.
     plan.uid = plan.gid = static_cast<uid_t>(
-        200000000u + (static_cast<unsigned>(::getpid()) % 100000u) * 1000u + run_number % 1000u);
+        200000000u + (static_cast<unsigned>(::getpid()) % 100000u) * RunUidSlot::count + slot.slot());
     if (plan.drop_uid)
         if (std::string problem = hand_to_uid(paths.output_dir, spec.output_dir_tree, plan.uid, plan.gid);
             !problem.empty())
