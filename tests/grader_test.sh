@@ -233,6 +233,10 @@ assert float(rows["alice"]["score"]) == 8 and float(rows["bob"]["score"]) == 0 a
 assert rows["dave"]["status"] == "rejected" and "dave.tar.gz" in rows["dave"]["note"], rows["dave"]
 assert float(rows["dave"]["score"]) == 0 and rows["alice"]["status"] == "graded", rows
 PY
+    # carol's archive, graded above from its unpacked tree (4 points), is
+    # not kept unpacked in the work folder once graded.
+    unpacked=$work/unpacked/$(python3 -c 'import hashlib, sys; print(hashlib.sha256(sys.argv[1].encode()).hexdigest()[:16])' "$tmp/class/carol.tar.gz")
+    [[ ! -e $unpacked ]] || fail "carol's archive stays unpacked in $unpacked"
     # A submission named like the class summary is rejected, and the summary
     # still written (the control: tests/batch_test.cpp).
     mkdir -p "$tmp/clash" && cp -r "$src/tests/fixture_lab/solutions" "$tmp/clash/class.html"

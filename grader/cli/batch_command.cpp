@@ -82,6 +82,7 @@ void grade_into_folder(BatchRun& run, const fs::path& submission) {
             r = rejected_result(submission, name, e.what());  // the student's: a bad archive
         }
         if (r.rejected.empty()) r = grade_submission(run.options, tree, name, partial, {});
+        remove_unpacked(run.options, submission);
         overall = r.all_passed() ? Verdict::passed : r.grader_fault() ? Verdict::grader_error : Verdict::wrong;
         if (!r.rejected.empty()) overall = Verdict::build_failed;
         write_submission_reports(r, partial);

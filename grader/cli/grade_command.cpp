@@ -61,6 +61,7 @@ int grade_command(const CommonOptions& c, const std::string& submission_arg, con
     ProgressAdapter progress(c.quiet);
     SubmissionResult result =
         grade_submission(c.grade, submission_tree(c.grade, submission), name, out, std::ref(progress));
+    remove_unpacked(c.grade, submission);
     progress.finish();
     write_submission_reports(result, out);
     if (!c.quiet) {

@@ -139,14 +139,25 @@ void unpack_archive(const fs::path& archive, const fs::path& dest) {
     }
 }
 
+namespace {
+fs::path unpacked_folder(const GradeOptions& o, const fs::path& input) {
+    return o.work_root / "unpacked" / (sha256_hex(fs::absolute(input).string()).substr(0, 16));
+}
+}  // namespace
+
 fs::path submission_tree(const GradeOptions& o, const fs::path& input) {
     std::error_code ec;
     if (!fs::exists(input, ec)) throw InputError(input.string() + ": no such submission");
     if (!fs::is_regular_file(input, ec)) return input;
     if (!is_archive(input)) throw InputError(input.string() + ": not a folder or an archive (.zip, .tar.gz, .tar)");
-    fs::path dest = o.work_root / "unpacked" / (sha256_hex(fs::absolute(input).string()).substr(0, 16));
+    fs::path dest = unpacked_folder(o, input);
     unpack_archive(input, dest);
     return submission_root(dest, select_labs(o));
+}
+
+void remove_unpacked(const GradeOptions& o, const fs::path& input) {
+    std::error_code ec;
+    if (fs::is_regular_file(input, ec) && is_archive(input)) fs::remove_all(unpacked_folder(o, input), ec);
 }
 
 }  // namespace gfx::grade

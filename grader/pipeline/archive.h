@@ -26,4 +26,9 @@ std::string submission_name(const std::filesystem::path& path);
 // lab). Throws InputError when `input` is neither a folder nor an archive.
 std::filesystem::path submission_tree(const GradeOptions& options, const std::filesystem::path& input);
 
+// Removes what submission_tree unpacked for `input` (nothing for a folder):
+// once graded, its snapshot holds all that grading needs (a new grading
+// unpacks it again), and a class of archives would keep up to 1 GiB each.
+void remove_unpacked(const GradeOptions& options, const std::filesystem::path& input);
+
 }  // namespace gfx::grade
