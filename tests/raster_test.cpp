@@ -352,7 +352,9 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 // The nothrow forms too (Catch2 registers its tests with them): otherwise the
 // library's nothrow new allocates what the replaced delete frees, a mismatch
 // that AddressSanitizer reports.
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return std::malloc(size ? size : 1); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+    return std::malloc(size ? size : 1);
+}
 void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 TEST_CASE("near-plane clipping: the pixels of the analytically clipped polygon") {
@@ -509,7 +511,7 @@ TEST_CASE("the rasterizer allocates nothing per triangle") {
 
 TEST_CASE("tile by tile: the same fragments, in the same order per pixel") {
     // Random triangles (some off screen, some huge) drawn in order and through
-    // TileBins with tiles of 16: every pixel receives the same sequence of
+    // TileBins with tiles of several shapes: every pixel receives the same sequence of
     // (triangle, attribute) fragments, bit for bit.
     gfx::Pcg32 rng(21);
     const int w = 70, h = 45;
@@ -531,20 +533,28 @@ TEST_CASE("tile by tile: the same fragments, in the same order per pixel") {
                        [&](int x, int y, const Scalar& s) {
                            in_order[static_cast<std::size_t>(y * w + x)].push_back({i, s.v});
                        });
-    gfx::TileBins bins(w, h, 16);
-    for (std::uint32_t i = 0; i < tris.size(); ++i) bins.add(i, tris[i][0], tris[i][1], tris[i][2]);
-    int tiles = 0;
-    bins.for_each_tile([&](const gfx::PixelRect& tile, const std::vector<std::uint32_t>& list) {
-        ++tiles;
-        for (const std::uint32_t i : list)
-            gfx::rasterize(
-                tris[i][0], tris[i][1], tris[i][2], tile, [&](int x, int y, const Scalar& s) {
-                    REQUIRE((x >= tile.x0 && x < tile.x1 && y >= tile.y0 && y < tile.y1));
-                    tiled[static_cast<std::size_t>(y * w + x)].push_back({i, s.v});
-                });
-    });
-    CHECK(tiles == 5 * 3);
-    CHECK(tiled == in_order);
+    // Square tiles, rows of the image, and tall rectangles.
+    const struct {
+        int width, height, count;
+    } shapes[] = {{16, 16, 5 * 3}, {w, 7, 1 * 7}, {23, 30, 4 * 2}};
+    for (const auto& shape : shapes) {
+        gfx::TileBins bins(w, h, shape.width, shape.height);
+        for (std::uint32_t i = 0; i < tris.size(); ++i)
+            bins.add(i, tris[i][0], tris[i][1], tris[i][2]);
+        for (auto& pixel : tiled) pixel.clear();
+        int tiles = 0;
+        bins.for_each_tile([&](const gfx::PixelRect& tile, const std::vector<std::uint32_t>& list) {
+            ++tiles;
+            for (const std::uint32_t i : list)
+                gfx::rasterize(
+                    tris[i][0], tris[i][1], tris[i][2], tile, [&](int x, int y, const Scalar& s) {
+                        REQUIRE((x >= tile.x0 && x < tile.x1 && y >= tile.y0 && y < tile.y1));
+                        tiled[static_cast<std::size_t>(y * w + x)].push_back({i, s.v});
+                    });
+        });
+        CHECK(tiles == shape.count);
+        CHECK(tiled == in_order);
+    }
     std::size_t fragments = 0;
     for (const auto& p : in_order) fragments += p.size();
     CHECK(fragments > 20000);

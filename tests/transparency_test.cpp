@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <set>
 
@@ -39,6 +40,18 @@ bool same_floats(const Framebuffer& a, const Framebuffer& b) {
     for (int y = 0; y < a.height(); ++y)
         for (int x = 0; x < a.width(); ++x)
             if (a.at(x, y).rgba != b.at(x, y).rgba) return false;
+    return true;
+}
+
+// The same bits in every channel and depth of every pixel.
+bool same_bits(const Framebuffer& a, const Framebuffer& b) {
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const Pixel p = a.at(x, y), q = b.at(x, y);
+            const float fp[5] = {p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a, p.depth};
+            const float fq[5] = {q.rgba.r, q.rgba.g, q.rgba.b, q.rgba.a, q.depth};
+            if (std::memcmp(fp, fq, sizeof fp) != 0) return false;
+        }
     return true;
 }
 
@@ -496,6 +509,38 @@ TEST_CASE("for_each_span emits for_each_fragment's fragments, bit for bit and in
     REQUIRE(!changed.empty());
     changed[changed.size() / 2].rgba.g = std::nextafter(changed[changed.size() / 2].rgba.g, 2.0f);
     CHECK_FALSE(same_fragments(changed, want));
+}
+
+TEST_CASE("composite_in_order's AVX2 and plain paths give the same pixels, bit for bit") {
+    // The soup over an image wider than a tile (1024 x 16) with a triangle cut
+    // by the near and far planes; the plain path is the one taken where the
+    // processor has no AVX2.
+    std::vector<Triangle> tris = triangle_soup(1100, 90, 400, 9);
+    const glm::vec4 c{0.2f, 0.4f, 0.6f, 0.5f};
+    tris.push_back({{{{-20, 10, -1.6f}, c}, {{1090, 40, 0.7f}, c}, {{40, 85, -0.3f}, c}}});
+    Framebuffer fast(1100, 90, white), plain(1100, 90, white);
+    composite_in_order(tris, fast);
+    raster_detail::allow_avx2 = false;
+    composite_in_order(tris, plain);
+    raster_detail::allow_avx2 = true;
+    CHECK(same_bits(fast, plain));
+    // Both are the plain definition: every fragment of every triangle in
+    // order, over() on one pixel at a time.
+    Framebuffer one_by_one(1100, 90, white);
+    for (const Triangle& t : tris)
+        for_each_fragment(t, 1100, 90, [&](const Fragment& f) {
+            Pixel p = one_by_one.at(f.x, f.y);
+            p.rgba = over(f.rgba, p.rgba);
+            p.depth = std::max(p.depth, f.depth);
+            one_by_one.set(f.x, f.y, p);
+        });
+    CHECK(same_bits(plain, one_by_one));
+    // The control: one channel of one pixel one ulp away is told apart.
+    Pixel p = plain.at(555, 45);
+    REQUIRE(p.depth != depth_none);
+    p.rgba.b = std::nextafter(p.rgba.b, 2.0f);
+    plain.set(555, 45, p);
+    CHECK_FALSE(same_bits(fast, plain));
 }
 
 TEST_CASE("over on a span gives every pixel what a span of one pixel gives it") {

@@ -44,4 +44,11 @@ glm::vec4 over(const glm::vec4& front, const glm::vec4& back);
 // translucent fragment counts.
 void composite_in_order(const std::vector<Triangle>& triangles, Framebuffer& fb);
 
+namespace raster_detail {
+// For tests: false makes composite_in_order take its plain path also where
+// the processor has AVX2 (see raster.cpp); both give the same pixels, bit
+// for bit.
+extern bool allow_avx2;
+}  // namespace raster_detail
+
 }  // namespace transparency

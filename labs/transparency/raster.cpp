@@ -74,30 +74,83 @@ glm::vec4 over(const glm::vec4& front, const glm::vec4& back) {
     return {b[0], b[1], b[2], b[3]};
 }
 
+namespace {
+
+// Composites one span of fragments over the pixels it lands on.
+void composite_span(Framebuffer& fb, const FragmentSpan& f) {
+    const PixelSpan px = fb.span(f.x, f.y, f.count);
+    // The pixel keeps the nearest depth (larger is nearer). Before over():
+    // this gives the colours for_each_span has just written time to reach
+    // the cache before over() reads them (measured 6% faster this way round).
+    for (int i = 0; i < f.count; ++i) px.depth[i] = std::max(px.depth[i], f.depth[i]);
+    over(f.rgba, px.rgba);
+}
+
+// Composites the triangles listed in `bins` tile by tile: every pixel still
+// composites its fragments in the triangles' order (gfx::TileBins), with its
+// tile of the framebuffer in cache.
+void composite_tiles(const std::vector<Triangle>& triangles, const gfx::TileBins& bins,
+                     Framebuffer& fb) {
+    bins.for_each_tile([&](const gfx::PixelRect& tile, const std::vector<std::uint32_t>& list) {
+        for (const std::uint32_t i : list)
+            for_each_span(triangles[i], tile,
+                          [&](const FragmentSpan& f) { composite_span(fb, f); });
+    });
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define TRANSPARENCY_AVX2_PATH 1
+// The fast path, for processors with AVX2 (nearly every x86-64 one since
+// 2013), chosen at run time: composite_tiles with everything it calls inlined
+// (flatten: the rasterizer, for_each_span, the loops over a span; not your
+// over(), which is compiled on its own) and compiled for AVX2, so that those
+// loops run 8 floats or 4 doubles per instruction instead of 4 or 2, and
+// std::ceil is one instruction. The results are the same to the bit: the
+// same IEEE operations in the same order, and no FMA (a fused multiply-add
+// rounds once where a * b + c rounds twice). tests/transparency_test.cpp
+// compares the two paths.
+[[gnu::target("avx2"), gnu::flatten]] void composite_tiles_avx2(
+    const std::vector<Triangle>& triangles, const gfx::TileBins& bins, Framebuffer& fb) {
+    composite_tiles(triangles, bins, fb);
+}
+
+bool cpu_has_avx2() {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2");
+}
+#endif
+
+}  // namespace
+
+namespace raster_detail {
+bool allow_avx2 = true;
+}
+
 void composite_in_order(const std::vector<Triangle>& triangles, Framebuffer& fb) {
-    auto composite = [&](const FragmentSpan& f) {
-        const PixelSpan px = fb.span(f.x, f.y, f.count);
-        over(f.rgba, px.rgba);
-        // The pixel keeps the nearest depth (larger is nearer).
-        for (int i = 0; i < f.count; ++i) px.depth[i] = std::max(px.depth[i], f.depth[i]);
-    };
     if (triangles.size() >= std::numeric_limits<std::uint32_t>::max()) {
         const gfx::PixelRect image{0, 0, fb.width(), fb.height()};
-        for (const Triangle& tri : triangles) for_each_span(tri, image, composite);
+        for (const Triangle& tri : triangles)
+            for_each_span(tri, image, [&](const FragmentSpan& f) { composite_span(fb, f); });
         return;
     }
-    // Tile by tile (gfx::TileBins): every pixel still composites its fragments
-    // in the triangles' order, with its tile of the framebuffer in cache
-    // (128 x 128 pixels, 320 KB of channels: measured faster than 64 or 256
-    // on bench-transparency).
-    gfx::TileBins bins(fb.width(), fb.height(), 128);
+    // Tiles of 1024 x 16 pixels (320 KB of channels), as wide as the image
+    // up to 1024: a row of a triangle is walked once and in one piece, where
+    // square tiles walk it once per tile column it crosses. Measured on
+    // bench-transparency (1000 x 1000): faster than square tiles of 64, 128
+    // or 256 pixels, and than 8 or 32 rows.
+    gfx::TileBins bins(fb.width(), fb.height(), 1024, 16);
     for (std::uint32_t i = 0; i < triangles.size(); ++i) {
         const Triangle& t = triangles[i];
         bins.add(i, t.v[0].position, t.v[1].position, t.v[2].position);
     }
-    bins.for_each_tile([&](const gfx::PixelRect& tile, const std::vector<std::uint32_t>& list) {
-        for (const std::uint32_t i : list) for_each_span(triangles[i], tile, composite);
-    });
+#ifdef TRANSPARENCY_AVX2_PATH
+    static const bool avx2 = cpu_has_avx2();
+    if (avx2 && raster_detail::allow_avx2) {
+        composite_tiles_avx2(triangles, bins, fb);
+        return;
+    }
+#endif
+    composite_tiles(triangles, bins, fb);
 }
 
 }  // namespace transparency

@@ -117,9 +117,14 @@ namespace raster_detail {
 // compiler vectorises), then emit() for each run of them inside [-1, 0].
 template <class Row, class Emit>
 void emit_runs(const Row& row, int x0, int n, const float* base, const float* step, Emit& emit) {
-    float depth[span_capacity], r[span_capacity], g[span_capacity], b[span_capacity],
+    alignas(32) float depth[span_capacity], r[span_capacity], g[span_capacity], b[span_capacity],
         a[span_capacity];
-    for (int i = 0; i < n; ++i) {
+    // Whole groups of 8 (span_capacity is a multiple of 8), so that the
+    // vector loop needs no scalar remainder; the pixels past n are computed
+    // and never used.
+    static_assert(span_capacity % 8 == 0);
+    const int padded = (n + 7) / 8 * 8;
+    for (int i = 0; i < padded; ++i) {
         const float t = static_cast<float>(row.t(x0 + i));
         depth[i] = base[0] + t * step[0];
         r[i] = base[1] + t * step[1];
@@ -127,11 +132,13 @@ void emit_runs(const Row& row, int x0, int n, const float* base, const float* st
         b[i] = base[3] + t * step[3];
         a[i] = base[4] + t * step[4];
     }
-    // Nearly always every fragment is inside: one span, found by a loop that
-    // vectorises too. Otherwise a span for each run of them.
-    int inside = 0;
-    for (int i = 0; i < n; ++i) inside += (depth[i] >= -1.0f) & (depth[i] <= 0.0f);
-    if (inside == n) {
+    // Nearly always every fragment is inside: one span. Depth is monotonic
+    // along the row (t never decreases with x, and each rounding keeps the
+    // order), so when the first and the last fragment are inside [-1, 0],
+    // all are. (A NaN or infinite base, step or t makes the first or the
+    // last fragment NaN or infinite too.) Otherwise a span for each run of
+    // fragments inside.
+    if (in_depth_range(depth[0]) && in_depth_range(depth[n - 1])) {
         emit(static_cast<const FragmentSpan&>(FragmentSpan{x0, row.y, n, depth, {n, r, g, b, a}}));
         return;
     }

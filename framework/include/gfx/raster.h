@@ -314,11 +314,16 @@ bool rasterize(const WindowVertex<A>& a, const WindowVertex<A>& b, const WindowV
 class TileBins {
   public:
     TileBins(int width, int height, int tile_size = 64)
+        : TileBins(width, height, tile_size, tile_size) {}
+    // Tiles of tile_width x tile_height pixels: rows of the image (tile_width
+    // = width) or any other rectangle.
+    TileBins(int width, int height, int tile_width, int tile_height)
         : width_(std::max(width, 0)),
           height_(std::max(height, 0)),
-          tile_(std::max(tile_size, 1)),
-          columns_((width_ + tile_ - 1) / tile_),
-          rows_((height_ + tile_ - 1) / tile_),
+          tile_width_(std::max(tile_width, 1)),
+          tile_height_(std::max(tile_height, 1)),
+          columns_((width_ + tile_width_ - 1) / tile_width_),
+          rows_((height_ + tile_height_ - 1) / tile_height_),
           lists_(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_)) {}
 
     void clear() {
@@ -340,8 +345,10 @@ class TileBins {
         const double y0 = std::max(std::floor(y_min), 0.0);
         const double y1 = std::min(std::ceil(y_max), static_cast<double>(height_) - 1.0);
         if (!(x0 <= x1 && y0 <= y1)) return;  // off the image, or NaN
-        const int tx0 = static_cast<int>(x0) / tile_, tx1 = static_cast<int>(x1) / tile_;
-        const int ty0 = static_cast<int>(y0) / tile_, ty1 = static_cast<int>(y1) / tile_;
+        const int tx0 = static_cast<int>(x0) / tile_width_,
+                  tx1 = static_cast<int>(x1) / tile_width_;
+        const int ty0 = static_cast<int>(y0) / tile_height_,
+                  ty1 = static_cast<int>(y1) / tile_height_;
         for (int ty = ty0; ty <= ty1; ++ty)
             for (int tx = tx0; tx <= tx1; ++tx)
                 lists_[static_cast<std::size_t>(ty * columns_ + tx)].push_back(index);
@@ -356,14 +363,15 @@ class TileBins {
                 const std::vector<std::uint32_t>& list =
                     lists_[static_cast<std::size_t>(ty * columns_ + tx)];
                 if (list.empty()) continue;
-                const PixelRect tile{tx * tile_, ty * tile_, std::min((tx + 1) * tile_, width_),
-                                     std::min((ty + 1) * tile_, height_)};
+                const PixelRect tile{tx * tile_width_, ty * tile_height_,
+                                     std::min((tx + 1) * tile_width_, width_),
+                                     std::min((ty + 1) * tile_height_, height_)};
                 draw(tile, static_cast<const std::vector<std::uint32_t>&>(list));
             }
     }
 
   private:
-    int width_, height_, tile_, columns_, rows_;
+    int width_, height_, tile_width_, tile_height_, columns_, rows_;
     std::vector<std::vector<std::uint32_t>> lists_;
 };
 
