@@ -4,7 +4,8 @@
 #   check_lab.<lab>             the lab's manifests (lab.toml, hidden.toml) pass
 #   check_lab.broken.<fault>    the broken mini-lab (tests/contract/) with one fault:
 #                               reported, and the same lab without it passes
-#                               (stubs_pass: a case the stubs pass, a notice)
+#                               (stubs_pass: a case the stubs pass beside one
+#                               they fail, a notice; stubs_pass_alone: with none)
 set(GFX_CONTRACT_MAX_SIDE 48 CACHE STRING "Largest side the contract test renders a case at")  # as contract.cmake
 if(TARGET gfx-grade)
     get_property(_check_labs GLOBAL PROPERTY GFX_DECLARED_LABS)
@@ -24,7 +25,7 @@ if(TARGET gfx-grade)
         set_tests_properties(check_lab.${_prefix}${_lab} PROPERTIES TIMEOUT 300 COST 10)
     endforeach()
     foreach(_fault IN ITEMS none unread_param extra_stub stub_in_solution missing_asset missing_scene
-                            undeclared_param missing_reference unknown_key stubs_pass)
+                            undeclared_param missing_reference unknown_key stubs_pass stubs_pass_alone)
         add_test(NAME check_lab.broken.${_fault}
                  COMMAND bash "${CMAKE_CURRENT_LIST_DIR}/check_lab_test.sh" ${_fault} $<TARGET_FILE:gfx-grade>
                          "${CMAKE_SOURCE_DIR}" $<TARGET_FILE:broken-lab-student> $<TARGET_FILE:broken-lab-solution>)

@@ -45,6 +45,8 @@ unknown_key)
 stubs_pass)  # level 0: the stub's neutral 0 is the solution's image too; a notice, not a failure
     printf '\n[[case]]\nname = "broken.flat.black"\nscene = "flat"\nsize = [4, 4]\nparams = { level = 0.0 }\ntodo = ["broken.flat"]\n' >>"$toml"
     want_rc=0 ;;
+stubs_pass_alone)  # level 0 on the flat scene's only case: no case the stubs fail lists broken.flat
+    sed -i 's/params = { level = 0.5 }/params = { level = 0.0 }/' "$toml" ;;
 *) fail "unknown fault $fault" ;;
 esac
 declare -A expected=(
@@ -57,6 +59,7 @@ declare -A expected=(
     [missing_reference]="case broken.float.ramp: no reference image .*broken.float.ramp.pfm"
     [unknown_key]="lab.toml:[0-9]+: case broken.float.ramp: unknown key .tolerence."
     [stubs_pass]="notice: .*lab.toml:[0-9]+: case broken.flat.black: the stubs pass it"
+    [stubs_pass_alone]="lab.toml:[0-9]+: case broken.flat.grey: the stubs pass it .*no case that the stubs fail lists broken.flat in its todo"
 )
 check "${flags[@]}"; rc=$?
 [[ $rc == "$want_rc" ]] || { cat "$tmp/log"; fail "check-lab exited $rc with fault $fault, expected $want_rc"; }

@@ -68,6 +68,64 @@ assert not bad, f"not within tolerance on the image alone: {bad}"
 PY
 }
 
+# The fixtures stub_marker_redefined and stub_marker_deleted (issue 10;
+# tests/stub_fixtures.py): the labs' stubs with GFX_TODO redefined to
+# nothing, or deleted, in every student file. No stub is reached, and every
+# stub still returns its neutral value: on the cases the stubs pass, the image
+# is the reference. Every case must score 0 (no_points), and the cases that
+# the credit rule held back (pipeline/stub_credit.h) must be those the stubs
+# pass, as the untouched stubs' report names them, each within its tolerance
+# on its image alone: the control, they would have scored without the rule.
+no_points() {  # no_points REPORT_JSON UNTOUCHED_REPORT_JSON
+    python3 - "$1" "$2" <<'PY'
+import json, sys
+def cases(f): return [c for l in json.load(open(f))["labs"] for c in l["cases"]]
+cs, untouched = cases(sys.argv[1]), cases(sys.argv[2])
+scored = [(c["name"], c["verdict"], c["points"]) for c in cs if c["points"] != 0 or c["verdict"] == "passed"]
+assert cs and not scored, f"scored without the work: {scored}"
+held = {c["name"] for c in cs if "its image proves no work by itself" in c["message"]}
+drawn = {c["name"] for c in untouched if "equals what the untouched stubs draw" in c["message"]}
+assert held and held == drawn, f"held back {sorted(held)}, the stubs pass {sorted(drawn)}"
+weak = [c for c in cs if c["name"] in held]
+assert all(c["verdict"] == "not attempted" and c["points"] == 0 for c in weak), weak
+bad = [(c["name"], c["metrics"], c["tolerance"]) for c in weak if not c["metrics"] or
+       c["metrics"]["nonfinite_pixels"] != 0 or c["metrics"]["max_error"] > c["tolerance"]]
+assert not bad, f"control: not within tolerance on the image alone: {bad}"
+exact = sum(c["metrics"]["max_error"] == 0 for c in weak)
+print(f"{sys.argv[1]}: 0 of {sum(c['max_points'] for c in cs)} points; {len(held)} cases held back by the credit rule "
+      f"(the control: within tolerance on the image alone, {exact} with max error 0):", " ".join(sorted(held)))
+PY
+}
+
+# The fixture partial_hdr: hdr's FILE done (the solution's), its other student
+# file a stub with the markers deleted. Exactly the cases whose todo the tasks
+# done cover pass, with their points, the cases the stubs pass among them too
+# (their companions pass); every other case scores 0, and those the stubs pass
+# say which case of which task would make them count.
+partial_credit() {  # partial_credit REPORT_JSON UNTOUCHED_REPORT_JSON LABS_ROOT TASKS_DONE...
+    python3 - "$@" <<'PY'
+import json, pathlib, sys, tomllib
+r, untouched, labs, done = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), pathlib.Path(sys.argv[3]), set(sys.argv[4:])
+todo = {c["name"]: set(c["todo"]) for t in [labs / "hdr/lab.toml", labs / "hdr/hidden.toml"] if t.exists()
+        for c in tomllib.loads(t.read_text())["case"]}
+drawn = {c["name"] for l in untouched["labs"] for c in l["cases"] if "equals what the untouched stubs draw" in c["message"]}
+cs = [c for l in r["labs"] if l["lab"] == "hdr" for c in l["cases"]]
+assert done and cs, (done, len(cs))
+bad = [(c["name"], c["verdict"], c["points"]) for c in cs
+       if (c["verdict"] == "passed" and c["points"] == c["max_points"]) != (todo[c["name"]] <= done)
+       or (c["verdict"] != "passed" and c["points"] != 0)]
+assert not bad, f"credited other than the work done ({sorted(done)}): {bad}"
+counted = sorted(n for n in drawn if n.startswith("hdr.") and todo[n] <= done)
+held = [c for c in cs if c["name"] in drawn and not todo[c["name"]] <= done]
+assert counted and held, f"the stubs pass no case of the tasks done ({counted}) or of those left ({held})"
+for c in held:
+    left = sorted(todo[c["name"]] - done)
+    assert c["verdict"] == "not attempted" and f"a case of {left[0]} that the stubs fail (" in c["message"], c
+print(f"partial_hdr: {sum(c['points'] for c in cs)} points for {sorted(done)}; counted though the stubs pass them:",
+      " ".join(counted), "; held back:", " ".join(c["name"] for c in held))
+PY
+}
+
 # A copy of the fixture solution with one function wrong.
 one_wrong() {
     mkdir -p "$1/fixture"
@@ -275,11 +333,32 @@ bad_input)
     [[ $? == 2 ]] && grep -q "cuda" "$tmp/log" || fail "a bad --cuda not refused"
     ;;
 labs_not_attempted)
-    untouched_stubs "$src/labs" "$tmp/untouched_stubs" || fail "could not make the untouched_stubs fixture"
-    "$grader" grade "$tmp/untouched_stubs" --work "$work" "${unsandboxed[@]}" --out "$tmp/out" >"$tmp/log" 2>&1
+    # One batch: the untouched stubs and the stubs with their markers gone
+    # (and, with solutions, one task of hdr done), so that the builds and the
+    # stubs' runs are shared.
+    class=$tmp/class
+    untouched_stubs "$src/labs" "$class/untouched_stubs" || fail "could not make the untouched_stubs fixture"
+    for how in redefined deleted; do
+        python3 "$src/tests/stub_fixtures.py" marker_$how "$src/labs" "$class/stub_marker_$how" ||
+            fail "could not make the stub_marker_$how fixture"
+    done
+    if [[ -d $src/solutions ]]; then
+        done_tasks=$(python3 "$src/tests/stub_fixtures.py" partial "$src/labs" "$src/solutions" hdr lighting.cpp \
+                     "$class/partial_hdr") || fail "could not make the partial_hdr fixture"
+    fi
+    "$grader" batch "$class" --work "$work" "${unsandboxed[@]}" --out "$tmp/out" >"$tmp/log" 2>&1
     rc=$?; [[ $rc == 1 ]] || { tail -40 "$tmp/log"; fail "grading the stubs exited $rc, expected 1"; }
-    stubs_verdicts "$tmp/out/report.json" "$src/labs" || fail "a stub was not 'not attempted' (or a given case did not pass)"
-    stubs_pass_control "$tmp/out/report.json" || fail "the control of untouched_stubs"
+    stubs_verdicts "$tmp/out/untouched_stubs/report.json" "$src/labs" || fail "a stub was not 'not attempted' (or a given case did not pass)"
+    stubs_pass_control "$tmp/out/untouched_stubs/report.json" || fail "the control of untouched_stubs"
+    for how in redefined deleted; do
+        no_points "$tmp/out/stub_marker_$how/report.json" "$tmp/out/untouched_stubs/report.json" ||
+            fail "stub_marker_$how scored (or its control failed)"
+    done
+    if [[ -d $src/solutions ]]; then
+        # shellcheck disable=SC2086  # one task a word
+        partial_credit "$tmp/out/partial_hdr/report.json" "$tmp/out/untouched_stubs/report.json" "$src/labs" $done_tasks ||
+            fail "partial_hdr was not credited exactly for its work"
+    fi
     # The stubs' build compiled their student files alone: the labs' given
     # code comes from the grader's one build of it (work/given/).
     objs=$(find "$work/submissions" -path '*/given-*' -name '*.o' -newer "$tmp" | head -3)

@@ -8,12 +8,13 @@
 //     a key of another mode);
 //   - with the stubs (the student variant): it must reach exactly the stubs
 //     the case's `todo` lists;
-//   - and, as a notice that fails nothing, a case whose `todo` is not empty
-//     and that the stubs pass (their image within its tolerance of the
-//     solution's, or of the golden image where the case ran at its own
-//     size): its image proves no work, so the grader gives it "not attempted"
-//     while a stub is reached (grade.h, stubs_pass), and its author may want
-//     one that the stubs fail;
+//   - and, for a case whose `todo` is not empty and that the stubs pass
+//     (their image within its tolerance of the solution's, or of the golden
+//     image where the case ran at its own size): its image proves no work,
+//     so the grader credits it only beside a passed case of each of its
+//     tasks that the stubs fail (pipeline/stub_credit.h). A notice where
+//     the lab has such a case for every task, an error where it has none
+//     for one (no honest student could ever get that case's points);
 // and every case's scene must exist and declare its params, every asset its
 // scene uses (an `assets/...` path in Scene::uses) must exist, and where
 // there are no solutions (a student release) every case with a golden image
@@ -26,11 +27,14 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "cli/commands.h"
+#include "pipeline/stub_credit.h"
 #include "pipeline/parallel_for.h"
 #include "sandbox/process.h"
 
@@ -184,20 +188,48 @@ void check_student_run(const CaseSpec& c, const LabRun& r, bool unread_too, Find
             f.add(fmt::format("{}: case {}: param {} is read by no scene code (it changes nothing)", c.source, c.name, key));
 }
 
-// The notice of a case that the stubs pass (see the top of this file): `stub_image`
-// against `reference`, the solution's image at the same flags or the golden one.
-void check_stubs_pass(const CaseSpec& c, const fs::path& stub_image, const fs::path& reference, Findings& f) {
+// Whether the stubs pass case `c` (see the top of this file): `stub_image`
+// against `reference`, the solution's image at the same flags or the golden
+// one; unknown where either image is missing or unreadable (check_student_run
+// says why) or the case has no todo.
+std::optional<bool> stubs_pass_at(const CaseSpec& c, const fs::path& stub_image, const fs::path& reference) {
     std::error_code ec;
-    if (c.todo.empty() || !fs::exists(stub_image, ec) || !fs::exists(reference, ec)) return;
+    if (c.todo.empty() || !fs::exists(stub_image, ec) || !fs::exists(reference, ec)) return std::nullopt;
     try {
-        if (!image_passes(c, load_graded_image(stub_image), load_graded_image(reference))) return;
+        return image_passes(c, load_graded_image(stub_image), load_graded_image(reference));
     } catch (const std::exception&) {
-        return;  // an unreadable image: check_student_run's concern
+        return std::nullopt;
     }
-    f.notice(fmt::format("{}: case {}: the stubs pass it (their untouched output is within its tolerance of the "
-                         "reference): its image proves no work, so it is \"not attempted\" while a stub is "
-                         "reached; a case that the stubs fail would test the task",
-                         c.source, c.name));
+}
+
+// The cases the stubs pass: each counts for a student only beside a passed
+// case of its task that the stubs fail (pipeline/stub_credit.h). A notice
+// where every task of its todo has such a case (the hidden ones too), an
+// error where one has none: that case could never count. A case whose stub
+// verdict is unknown (scaled, without a solution) is taken as a companion.
+void check_stub_companions(const std::vector<CaseSpec>& cases, const std::map<std::string, bool>& verdicts,
+                           Findings& f) {
+    std::vector<CreditCase> lab;
+    for (const CaseSpec& c : cases) {
+        const auto v = verdicts.find(c.name);
+        lab.push_back({c.name, c.todo, c.hidden, v == verdicts.end() ? false : v->second, false});
+    }
+    for (std::size_t i = 0; i < lab.size(); ++i) {
+        if (lab[i].stubs_pass != true) continue;
+        const CaseSpec& c = cases[i];
+        std::string alone;
+        for (const std::string& task : c.todo)
+            if (companions(lab, task).empty()) alone += (alone.empty() ? "" : ", ") + task;
+        if (!alone.empty())
+            f.add(fmt::format("{}: case {}: the stubs pass it (their untouched output is within its tolerance of "
+                              "the reference), and no case that the stubs fail lists {} in its todo: it could never "
+                              "count for a student, who gets points for it only beside a passed case of each of its "
+                              "tasks that the stubs fail; add one", c.source, c.name, alone));
+        else
+            f.notice(fmt::format("{}: case {}: the stubs pass it (their untouched output is within its tolerance of "
+                                 "the reference): its image proves no work, so it counts only beside a passed case "
+                                 "of each of its tasks that the stubs fail", c.source, c.name));
+    }
 }
 
 }  // namespace
@@ -220,6 +252,7 @@ int check_lab_command(const CommonOptions& c, const CheckLabOptions& k) {
         std::cout << fmt::format("check-lab {}: {} --list --json: {}\n", k.lab, lister.string(), how(listing));
         return 1;
     }
+    std::map<std::string, bool> stub_verdicts;  // case: whether the stubs pass it, where known
     const fs::path scratch = o.work_root / "check-lab" / k.lab;
     fs::create_directories(scratch);
     parallel_for(m.cases.size(), o.jobs, [&](std::size_t i) {
@@ -235,9 +268,13 @@ int check_lab_command(const CommonOptions& c, const CheckLabOptions& k) {
         check_student_run(cs, run_lab(bin.student, args, stub_out, timeout, true), bin.solution.empty(), f);
         // Without a solution, the golden image where the case ran at its own size.
         const fs::path golden = o.references_root / k.lab / (cs.name + "." + cs.format);
-        if (!bin.solution.empty()) check_stubs_pass(cs, stub_out, out, f);
-        else if (args == scaled_arguments(cs, *scene, 0)) check_stubs_pass(cs, stub_out, golden, f);
+        std::optional<bool> passes;
+        if (!bin.solution.empty()) passes = stubs_pass_at(cs, stub_out, out);
+        else if (args == scaled_arguments(cs, *scene, 0)) passes = stubs_pass_at(cs, stub_out, golden);
+        std::lock_guard lock(f.mutex);
+        if (passes) stub_verdicts[cs.name] = *passes;
     });
+    check_stub_companions(m.cases, stub_verdicts, f);
     fs::remove_all(scratch, ec);
     std::sort(f.lines.begin(), f.lines.end());
     for (const std::string& line : f.lines) std::cout << "check-lab: " << line << "\n";

@@ -3,7 +3,7 @@
 # folder and its shards, the student release.
 add_library(gfx_grader_pipeline STATIC archive.cpp batch.cpp build_script.cpp case_runner.cpp compiler_log.cpp grade.cpp
                                        hash.cpp layout.cpp release.cpp sanitize.cpp scoring.cpp snapshot.cpp work_lock.cpp
-                                       source_tree.cpp stub_cases.cpp)
+                                       source_tree.cpp stub_cases.cpp stub_credit.cpp)
 target_include_directories(gfx_grader_pipeline PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(gfx_grader_pipeline
     PUBLIC gfx::framework gfx_grader_report

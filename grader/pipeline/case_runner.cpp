@@ -121,6 +121,7 @@ void copy_into(const fs::path& from, const fs::path& to) {
 // why there is none.
 struct Reference {
     GradedImage image;
+    fs::path file;  // where it was read from
     std::string problem;
 };
 
@@ -145,6 +146,7 @@ Reference load_reference(const GradeOptions& o, const CaseSpec& spec, const fs::
     if (!ref.problem.empty()) return ref;
     try {
         ref.image = load_graded_image(reference);
+        ref.file = reference;
         copy_into(reference, case_dir / ("reference" + ext));
         if (spec.format != "png") save_png(case_dir / "reference.png", preview_of(ref.image.rgb));
         out.reference_image = rel + "reference.png";
@@ -274,32 +276,41 @@ bool run_student(const GradeOptions& o, const CaseSpec& spec, const fs::path& st
     return true;
 }
 
-// A run that reached a stub and whose image passes. Where the labs' own
-// stubs pass the case too (their neutral output is its reference), the image
-// proves nothing: "not attempted", whatever the file looks like (a cosmetic
-// change to the stub, a renamed marker: any stub reached counts). Elsewhere
-// the image proves the work: passed, with a note about the marker left in.
-void judge_passing_stub_run(const GradeOptions& o, const CaseSpec& spec, const GradedImage& reference,
-                            const std::string& stubs, CaseResult& out) {
-    bool stubs_draw_it = false;
+// out.stubs_pass: whether the labs' own stubs pass this case too, for the
+// stub judgement below and the credit rule after every case is judged
+// (stub_credit.h). Where it cannot be told, a passed case is a grader error
+// (whether it counts is not known); a failed one keeps its verdict.
+void measure_stubs(const GradeOptions& o, const CaseSpec& spec, const Reference& ref, CaseResult& out) {
     try {
-        stubs_draw_it = stubs_pass(o, out.lab, spec, reference);
+        out.stubs_pass = stubs_pass(o, out.lab, spec, ref.image, ref.file);
     } catch (const std::exception& e) {
+        if (out.verdict != Verdict::passed) return;
         out.verdict = Verdict::grader_error;
         out.points = 0;
         out.message = std::string("cannot tell whether the labs' stubs pass this case: ") + e.what();
-        return;
     }
-    if (!stubs_draw_it) {
+}
+
+// A run that reached a stub (exit 3) and wrote an image. A stub that shows in
+// the image is "not attempted". Where the image passes but the labs' own
+// stubs pass the case too (their neutral output is its reference), it proves
+// nothing: "not attempted", whatever the file looks like (a cosmetic change to
+// the stub, a renamed marker: any stub reached counts). Elsewhere the image
+// proves the work: passed, with a note about the marker left in.
+void judge_stub_run(CaseResult& out) {
+    const std::string stubs = out.todos.empty() ? std::string("GFX_TODO") : fmt::format("{}", fmt::join(out.todos, ", "));
+    if (out.verdict == Verdict::passed && out.stubs_pass != true) {
         out.message = "ok; stub marker left in: " + stubs + " reached (remove the GFX_TODO line)";
         return;
     }
+    const std::string why = out.verdict == Verdict::passed
+                                ? "this case's reference equals what the untouched stubs draw, so its image proves "
+                                  "nothing and it counts only once the stub is replaced (once the function is done, "
+                                  "remove the GFX_TODO line)"
+                                : out.message;
     out.verdict = Verdict::not_attempted;
     out.points = 0;
-    out.message = "exit code 3: a GFX_TODO stub was reached (" + stubs +
-                  "); this case's reference equals what the untouched stubs draw, so its image proves nothing "
-                  "and it counts only once the stub is replaced (once the function is done, remove the "
-                  "GFX_TODO line)";
+    out.message = "exit code 3: a GFX_TODO stub was reached (" + stubs + "); " + why;
 }
 
 }  // namespace
@@ -327,19 +338,10 @@ void run_case(const GradeOptions& o, const CaseSpec& spec, const fs::path& stude
     GradedImage student;
     bool stub_reached = false;
     const std::pair<int, int> expected{ref.image.rgb.width(), ref.image.rgb.height()};
-    if (!run_student(o, spec, student_binary, expected, case_dir, rel, out, student, stub_reached)) return;
-    score_case(spec, student, ref.image, case_dir, rel, out);
-    if (!stub_reached) return;
-    // A GFX_TODO marker left in a function that is otherwise done: graded on
-    // the image, and said so; a stub that shows in the image is "not attempted".
-    const std::string stubs = out.todos.empty() ? std::string("GFX_TODO") : fmt::format("{}", fmt::join(out.todos, ", "));
-    if (out.verdict == Verdict::passed) {
-        judge_passing_stub_run(o, spec, ref.image, stubs, out);
-    } else {
-        out.verdict = Verdict::not_attempted;
-        out.points = 0;
-        out.message = "exit code 3: a GFX_TODO stub was reached (" + stubs + "); " + out.message;
-    }
+    const bool ran = run_student(o, spec, student_binary, expected, case_dir, rel, out, student, stub_reached);
+    if (ran) score_case(spec, student, ref.image, case_dir, rel, out);
+    if (!spec.todo.empty() || stub_reached) measure_stubs(o, spec, ref, out);
+    if (ran && stub_reached && out.verdict != Verdict::grader_error) judge_stub_run(out);
 }
 
 }  // namespace gfx::grade

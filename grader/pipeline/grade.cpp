@@ -31,6 +31,7 @@
 #include "pipeline/snapshot.h"
 #include "pipeline/work_lock.h"
 #include "pipeline/source_tree.h"
+#include "pipeline/stub_credit.h"
 #include "sandbox/folder_usage.h"
 #include "sandbox/process.h"
 #include "sandbox/sandbox.h"
@@ -769,7 +770,10 @@ SubmissionResult grade_submission(const GradeOptions& o, const fs::path& submiss
 
     run_cases(o, case_tasks(o, manifests, live_labs, build_dir / "bin", solution_bin, result), name, report_dir,
               progress, result);
-    // 6. A crash explained: the lab rebuilt with the sanitizers, the case rerun.
+    // 6. Once every case is judged: a case that the labs' stubs pass counts
+    //    only beside a passed case of its task that they fail (stub_credit.h).
+    for (std::size_t i = 0; i < manifests.size(); ++i) credit_stub_cases(result.labs[i], manifests[i].cases);
+    // 7. A crash explained: the lab rebuilt with the sanitizers, the case rerun.
     diagnose_crashes(o, manifests, layout, snapshot, work / "build-sanitized", result);
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

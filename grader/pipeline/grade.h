@@ -123,12 +123,15 @@ GradedImage load_graded_image(const std::filesystem::path& path);
 
 // Whether the labs' untouched stubs pass `spec`: their image, rendered once
 // per stub binary and case (cached in WORK/stub-cache like the references),
-// passes against `reference` by the case's tolerances. On such a case the
-// image proves no work: a run that reaches a stub there is "not attempted"
-// (run_case). A stub run that writes no image of the reference's size does
-// not pass. Throws GraderFault when the stubs do not build.
+// passes against `reference` (read from `reference_file`) by the case's
+// tolerances; the verdict is cached there too, by the reference's content.
+// On such a case the image proves no work: a run that reaches a stub there is
+// "not attempted" (run_case), and a passed one counts only beside a passed
+// case of the same task that the stubs fail (stub_credit.h). A stub run that
+// writes no image of the reference's size does not pass. Throws GraderFault
+// when the stubs do not build.
 bool stubs_pass(const GradeOptions& options, const std::string& lab, const CaseSpec& spec,
-                const GradedImage& reference);
+                const GradedImage& reference, const std::filesystem::path& reference_file);
 
 // Whether `image` passes against `reference` by the case's tolerances:
 // score_case's verdict, without its maps.

@@ -1,12 +1,13 @@
 // Cases that the labs' untouched stubs pass (grade.h, stubs_pass). A stub
 // returns a neutral value (no pixel, the input colour, zero); where a case's
 // reference is that neutral output (an all-black input, sigma 0, a field of
-// view of 0), the stubs draw the reference, and a submission that still
-// reaches a stub there proves nothing by its image, however cosmetically its
-// file differs from the stub. The grader renders each case once on the labs'
-// own stubs, cached by the stub binary's hash and the case's flags as the
-// references are, and compares that image with the reference by the case's
-// tolerances.
+// view of 0), the stubs draw the reference, and a submission's image there
+// proves nothing, however its file differs from the stub (a cosmetic change,
+// the GFX_TODO line deleted or redefined). The grader renders each case once
+// on the labs' own stubs, cached by the stub binary's hash and the case's
+// flags as the references are, and compares that image with the reference by
+// the case's tolerances; what it does with the answer is run_case's (a stub
+// reached) and stub_credit.h's (the case counts only beside a companion).
 #include <gfx/files.h>
 
 #include <fmt/format.h>
@@ -14,6 +15,7 @@
 
 #include <map>
 #include <mutex>
+#include <optional>
 
 #include "pipeline/grade.h"
 #include "pipeline/hash.h"
@@ -25,12 +27,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string binary_hash(const fs::path& binary) {
-    static std::mutex mutex;  // each stub binary is hashed once per run
+// A file's SHA-256, once per run and path: the stub binaries and the
+// references, which do not change while the grader runs.
+std::string file_hash(const fs::path& file) {
+    static std::mutex mutex;
     static std::map<std::string, std::string> hashes;
     std::lock_guard lock(mutex);
-    auto it = hashes.find(binary.string());
-    if (it == hashes.end()) it = hashes.emplace(binary.string(), sha256_file(binary)).first;
+    auto it = hashes.find(file.string());
+    if (it == hashes.end()) it = hashes.emplace(file.string(), sha256_file(file)).first;
     return it->second;
 }
 
@@ -64,12 +68,16 @@ bool render_stubs(const GradeOptions& o, const fs::path& binary, const CaseSpec&
     return kept;
 }
 
+// The key of a case's stub run: the stub binary and the case's flags.
+std::string stub_run_key(const fs::path& binary, const CaseSpec& spec) {
+    std::string key_text = "stubs\n" + file_hash(binary);
+    for (const std::string& a : case_arguments(spec)) key_text += "\n" + a;
+    return sha256_hex(key_text + "\n" + spec.format);
+}
+
 // The stubs' image of a case, through the cache (WORK/stub-cache/KEY.FORMAT
 // and KEY.json, which records whether they wrote one): empty when they did not.
-fs::path cached_stub_image(const GradeOptions& o, const fs::path& binary, const CaseSpec& spec) {
-    std::string key_text = "stubs\n" + binary_hash(binary);
-    for (const std::string& a : case_arguments(spec)) key_text += "\n" + a;
-    const std::string key = sha256_hex(key_text + "\n" + spec.format);
+fs::path cached_stub_image(const GradeOptions& o, const fs::path& binary, const CaseSpec& spec, const std::string& key) {
     const fs::path dir = o.work_root / "stub-cache";
     const fs::path image = dir / (key + "." + spec.format), meta = dir / (key + ".json");
     std::error_code ec;
@@ -86,10 +94,7 @@ fs::path cached_stub_image(const GradeOptions& o, const fs::path& binary, const 
     return wrote ? image : fs::path();
 }
 
-}  // namespace
-
-bool stubs_pass(const GradeOptions& o, const std::string& lab, const CaseSpec& spec, const GradedImage& reference) {
-    const fs::path image = cached_stub_image(o, build_stubs(o, lab), spec);
+bool stub_image_passes(const fs::path& image, const CaseSpec& spec, const GradedImage& reference) {
     if (image.empty()) return false;
     try {
         const ImageInfo info = read_image_info(image);
@@ -98,6 +103,42 @@ bool stubs_pass(const GradeOptions& o, const std::string& lab, const CaseSpec& s
     } catch (const std::exception&) {
         return false;  // not an image the grader reads: it passes nothing
     }
+}
+
+}  // namespace
+
+// The verdict is cached too, in WORK/stub-cache/KEY.verdict.json, keyed by the
+// stub run and the reference file's content (and once per run in memory):
+// every case of every submission asks, and a comparison (FLIP, SSIM) costs
+// more than reading it back.
+bool stubs_pass(const GradeOptions& o, const std::string& lab, const CaseSpec& spec, const GradedImage& reference,
+                const fs::path& reference_file) {
+    const fs::path binary = build_stubs(o, lab);
+    const std::string run_key = stub_run_key(binary, spec);
+    static std::mutex mutex;
+    static std::map<std::string, bool> known;  // run key + reference path: once per run
+    const std::string memo_key = run_key + "\n" + reference_file.string();
+    {
+        std::lock_guard lock(mutex);
+        if (auto it = known.find(memo_key); it != known.end()) return it->second;
+    }
+    const fs::path verdict = o.work_root / "stub-cache" /
+                             (sha256_hex(run_key + "\n" + file_hash(reference_file)) + ".verdict.json");
+    std::optional<bool> passes;
+    std::error_code ec;
+    if (fs::exists(verdict, ec)) {
+        try {
+            passes = nlohmann::json::parse(read_file(verdict)).at("passes").get<bool>();
+        } catch (const std::exception&) {
+        }
+    }
+    if (!passes) {
+        passes = stub_image_passes(cached_stub_image(o, binary, spec, run_key), spec, reference);
+        write_file_atomic(verdict, nlohmann::json{{"case", spec.name}, {"passes", *passes}}.dump());
+    }
+    std::lock_guard lock(mutex);
+    known[memo_key] = *passes;
+    return *passes;
 }
 
 }  // namespace gfx::grade

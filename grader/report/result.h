@@ -32,6 +32,10 @@ struct CaseResult {
     double max_points = 0;
     std::string message;          // one line: why it failed, or "ok"
     std::vector<std::string> todos;  // stubs reached
+    // Whether the labs' untouched stubs pass this case too (grade.h,
+    // stubs_pass): measured for a case with a `todo` whose lab built; the
+    // credit rule reads it (pipeline/stub_credit.h). Not in the reports.
+    std::optional<bool> stubs_pass;
     std::optional<Metrics> metrics;
     double student_seconds = 0;   // wall time of the student's process
     double reference_seconds = 0; // the solution's, same case (0 if unknown)
