@@ -108,6 +108,22 @@ typedef std::int32_t Mask8 __attribute__((vector_size(8 * sizeof(std::int32_t)))
 // references): a 32-byte vector passed by value has another ABI with AVX
 // than without, which GCC notes and Clang refuses.
 
+// How far ahead of a pass over the frame to ask for its memory: 8 KB (2048
+// floats), about what a core's memory requests can cover while the pass
+// works on what has arrived. The processor's own prefetcher, which this
+// helps, is not far enough ahead here on its own: bench/hdr's glow took
+// 1.5 ms (10%) longer without it. A hint only: the results are the same.
+constexpr std::size_t prefetch_floats = 2048;
+// The cache line (64 bytes, 16 floats) that holds p[prefetch_floats], to be
+// read, or read and written (`write`).
+inline void prefetch_ahead(const float* p, bool write = false) {
+    if (write)
+        __builtin_prefetch(p + prefetch_floats, 1);
+    else
+        __builtin_prefetch(p + prefetch_floats, 0);
+}
+constexpr std::size_t line_floats = 16;
+
 // Eight pixels, r g b r g b ... in 24 floats, as one vector per channel, and
 // back: the shuffles that a loop over interleaved pixels needs, written once.
 // (GCC's own, for Reinhard's loop over c[3 i + k], took 1.4 times as long:
@@ -189,6 +205,8 @@ HDR_FRAME_LOOP void scale_by_reinhard(RgbF* px, std::size_t n, float scale, floa
     float* c = channels(px);
     std::size_t i = 0;
     for (; i + 8 <= n; i += 8, c += 24) {
+        prefetch_ahead(c, true);  // 24 floats: one line, and the next in part
+        prefetch_ahead(c + line_floats, true);
         Pixels8 p;
         load_pixels8(c, p);
         const Floats8 lw = 0.2126f * p.r + 0.7152f * p.g + 0.0722f * p.b;  // luminance()
@@ -330,8 +348,10 @@ HDR_FRAME_LOOP void sum_bright_rows(const RgbF* row, int w, int rows, float thre
         for (Floats8& v : acc) v = Floats8{};
         for (int y = 0; y < rows; ++y)
             for (std::size_t v = 0; v < vectors; ++v) {
+                const float* p = c + n * static_cast<std::size_t>(y) + i + lanes * v;
+                if (v % 2 == 0) prefetch_ahead(p);  // two vectors a cache line
                 Floats8 x;
-                std::memcpy(&x, c + n * static_cast<std::size_t>(y) + i + lanes * v, sizeof x);
+                std::memcpy(&x, p, sizeof x);
                 x -= threshold;
                 // std::max(x, 0): 0 where x < 0, else x (NaN and -0 kept).
                 acc[v] += __builtin_bit_cast(Floats8, __builtin_bit_cast(Mask8, x) & ~(x < 0.0f));
@@ -398,7 +418,20 @@ HDR_FRAME_LOOP void add_interpolated_row(RgbF* o, const RgbF* top, const RgbF* b
                                          float strength) {
     float* out = channels(o);
     const float *a = channels(top), *b = channels(bottom);
-    for (std::size_t i = 0; i < 3 * n; ++i) out[i] += strength * (a[i] + ty * (b[i] - a[i]));
+    // A cache line at a time, with the line prefetch_floats ahead asked for.
+    std::size_t i = 0;
+    for (; i + line_floats <= 3 * n; i += line_floats) {
+        prefetch_ahead(out + i, true);
+        for (std::size_t v = 0; v < line_floats; v += 8) {
+            Floats8 x, y, z;
+            std::memcpy(&x, out + i + v, sizeof x);
+            std::memcpy(&y, a + i + v, sizeof y);
+            std::memcpy(&z, b + i + v, sizeof z);
+            x += strength * (y + ty * (z - y));
+            std::memcpy(out + i + v, &x, sizeof x);
+        }
+    }
+    for (; i < 3 * n; ++i) out[i] += strength * (a[i] + ty * (b[i] - a[i]));
 }
 
 }  // namespace
