@@ -627,10 +627,23 @@ TEST_CASE("report: Gradescope results.json has exactly the format's keys", "[rep
         CHECK((t["status"] == "passed" || t["status"] == "failed"));
     }
     CHECK(g["score"] == 3.0);
-    CHECK(g["execution_time"] == 32);  // 31.25 s of student time, rounded up
+    CHECK(g["execution_time"] == 31);  // 31.25 s of student time less the hidden case's 0.25, rounded up
     CHECK(g["visibility"] == "visible");
     CHECK(g["stdout_visibility"] == "hidden");
     CHECK(g["output"] == "alice: 3 / 8 points, 2 of 6 cases passed\nscanline: the build failed");
+}
+
+// The top level is visible at once: a hidden case's run time must not reach
+// it (its run sees the case's arguments and could sleep to tell them). The
+// control: the same case made visible adds its time.
+TEST_CASE("report: Gradescope's execution time leaves the hidden cases out", "[report][gradescope]") {
+    SubmissionResult r = sample_result();
+    CaseResult& hidden = r.labs[0].cases.back();
+    REQUIRE(hidden.hidden);
+    hidden.student_seconds = 100;
+    CHECK(gradescope_json(r)["execution_time"] == 31);
+    hidden.hidden = false;
+    CHECK(gradescope_json(r)["execution_time"] == 131);
 }
 
 TEST_CASE("report: Gradescope hides hidden cases until the due date", "[report][gradescope]") {

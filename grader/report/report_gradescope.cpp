@@ -53,7 +53,10 @@ nlohmann::json gradescope_json(const SubmissionResult& result) {
             if (c.verdict == Verdict::build_failed && !lab.build_log.empty())
                 output += "\ncompiler:\n" + lab.build_log;
             tests.push_back(test_json(c, fmt::format("{}.{}", i + 1, k + 1), std::move(output)));
-            if (std::isfinite(c.student_seconds) && c.student_seconds > 0)
+            // Visible cases only: the total is shown at once, and a hidden
+            // case's time is a channel out of it (a run sees its case's
+            // arguments and can sleep in proportion to a parameter).
+            if (!c.hidden && std::isfinite(c.student_seconds) && c.student_seconds > 0)
                 seconds += c.student_seconds;
             ++total;
             if (c.verdict == Verdict::passed) ++passed;
