@@ -494,36 +494,8 @@ int interop_check() {
     return failures ? 1 : 0;
 }
 
-int bench(int argc, char** argv) {
-    std::string manifest_path;
-    bool quick = false, interop = false;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--manifest") && i + 1 < argc) manifest_path = argv[++i];
-        else if (!std::strcmp(argv[i], "--quick")) quick = true;
-        else if (!std::strcmp(argv[i], "--interop")) interop = true;
-        else {
-            std::fprintf(stderr, "bench-julia: unknown flag %s\n", argv[i]);
-            return 2;
-        }
-    }
-    std::string why;
-    if (!gpu_available(&why)) {
-        std::fprintf(stderr, "bench-julia: %s\n", why.c_str());
-        return 2;
-    }
-    if (interop) return interop_check();
-    nlohmann::json out;
-    cudaDeviceProp prop{};
-    JULIA_CUDA_CHECK(cudaGetDeviceProperties(&prop, 0));
-    out["device"] = prop.name;
-    out["sms"] = prop.multiProcessorCount;
-    const double tflops = fp32_tflops(), gbs = bandwidth_gbs();
-    out["fp32_tflops"] = tflops;
-    out["bandwidth_gbs"] = gbs;
-    std::printf("device %s, %d SMs: FP32 FMA %.1f TFLOP/s, copy %.0f GB/s (measured)\n", prop.name,
-                prop.multiProcessorCount, tflops, gbs);
-
-    // ---- the volume kernel
+// The volume kernel at 256^3 and 512^3, coalesced and strided, against its floors.
+void time_volume_kernel(nlohmann::json& out, double tflops, double gbs, bool quick) {
     std::printf("\n%-10s %-10s %10s %10s %8s\n", "volume", "layout", "ms", "floor ms", "ratio");
     for (int n : {256, 512}) {
         FrameSettings s = hd_frame(true, n);
@@ -571,8 +543,10 @@ int bench(int argc, char** argv) {
         std::printf("%-10s coalesced speed-up over strided: %.2fx; %.3g iterations (%.2f per voxel)\n", "",
                     ms[1] / ms[0], double(iterations), double(iterations) / voxels);
     }
+}
 
-    // ---- frames at 1920x1080
+// 1920x1080 frames of direct and volume marching at several block shapes.
+void time_hd_frames(nlohmann::json& out, double tflops, const cudaDeviceProp& prop, bool quick) {
     std::printf("\n%-16s %-8s %10s %10s %8s\n", "frame 1920x1080", "block", "ms", "floor ms", "ratio");
     for (int volume = 0; volume < 2; ++volume) {
         FrameSettings s = hd_frame(volume, 256);
@@ -632,8 +606,10 @@ int bench(int argc, char** argv) {
                         "", count.calls, count.iterations, flops, simt_floor_ms);
         }
     }
+}
 
-    // ---- frames at several resolutions: direct against volume marching (256^3 and 512^3)
+// Direct against volume marching (256^3 and 512^3) at four resolutions.
+void time_resolutions(nlohmann::json& out, double tflops, bool quick) {
     std::printf("\n%-10s %-14s %9s %9s %7s %9s %11s %11s\n", "frame", "march", "ms", "floor ms", "ratio",
                 "ns/pixel", "calls/pixel", "iters/call");
     {
@@ -679,105 +655,155 @@ int bench(int argc, char** argv) {
             JULIA_CUDA_CHECK(cudaFree(pixels));
         }
     }
+}
 
-    // ---- the cases on both paths
-    if (!manifest_path.empty()) {
-        // Every case: julia ones through GpuRenderer (the lab's GPU path), the
-        // distance ones through the same per-pixel body in a kernel, the field
-        // ones as the volume the kernel writes (float values, and the 8-bit
-        // colours the scene maps them to).
-        gfx::LabManifest m = gfx::load_manifest(manifest_path);
-        std::printf("\n%-38s %-8s %6s %8s %8s %9s %8s %4s\n", "case (CPU vs GPU)", "scene", "max", "mean", "differ",
-                    "share>tol", "allowed", "ok");
-        GpuRenderer gpu;
-        bool all_ok = true;
-        for (const gfx::CaseSpec& c : m.cases) {
-            gfx::RenderRequest r;
-            r.width = c.width;
-            r.height = c.height;
-            for (const auto& [k, v] : c.params) r.params.set(k, v);
-            const FrameSettings s = frame_settings(r);
-            // Pixels, not images: a field case's samples (n³) exceed an image's side limit.
-            std::vector<gfx::Rgba8> a, b;
-            nlohmann::json extra;
-            if (c.scene == "julia") {
-                a = CpuRenderer().render(s).pixels();
-                b = gpu.render_to_image(s).pixels();
-            } else if (c.scene == "distance") {
-                const float plane = float(r.params.get_double("plane", 0.0)), scale = float(r.params.get_double("scale", 0.5));
-                const int w = s.view.width, h = s.view.height;
-                a.resize(std::size_t(w) * h);
-                b.resize(std::size_t(w) * h);
-                auto* host = reinterpret_cast<std::uint32_t*>(a.data());
-                for (int row = 0; row < h; ++row)
-                    for (int x = 0; x < w; ++x)
-                        host[row * w + x] = pack_rgba8(distance_pixel(s.fractal, x, row, w, h, plane, scale));
-                std::uint32_t* dev = nullptr;
-                JULIA_CUDA_CHECK(cudaMalloc(&dev, std::size_t(w) * h * 4));
-                distance_scene_kernel<<<dim3((w + 15) / 16, (h + 15) / 16), dim3(16, 16)>>>(s.fractal, w, h, plane, scale, dev);
-                JULIA_CUDA_CHECK(cudaGetLastError());
-                JULIA_CUDA_CHECK(cudaMemcpy(b.data(), dev, std::size_t(w) * h * 4, cudaMemcpyDeviceToHost));
-                JULIA_CUDA_CHECK(cudaFree(dev));
-            } else if (c.scene == "field") {
-                const VolumeGrid& g = s.grid;
-                const std::vector<float> host = cpu_build_volume(s.fractal, g, s.strided);
-                const std::size_t count = host.size();
-                float* dev = nullptr;
-                JULIA_CUDA_CHECK(cudaMalloc(&dev, count * 4));
-                JULIA_CUDA_CHECK(cudaMemset(dev, 0xff, count * 4));  // NaN: a sample never written shows
-                const Dim3 blk = volume_block(), n = volume_blocks(g, s.strided);
-                field_volume_kernel<<<dim3(n.x, n.y, n.z), dim3(blk.x, blk.y, blk.z)>>>(s.fractal, g, s.strided, dev);
-                JULIA_CUDA_CHECK(cudaGetLastError());
-                std::vector<float> got(count);
-                JULIA_CUDA_CHECK(cudaMemcpy(got.data(), dev, count * 4, cudaMemcpyDeviceToHost));
-                JULIA_CUDA_CHECK(cudaFree(dev));
-                double worst_abs = 0, worst_rel = 0;
-                long long differ = 0, unwritten = 0;
-                a.resize(count);
-                b.resize(count);
-                for (std::size_t i = 0; i < count; ++i) {
-                    if (got[i] != got[i]) ++unwritten;
-                    const double d = std::fabs(double(got[i]) - double(host[i]));
-                    if (got[i] != host[i]) ++differ;
-                    worst_abs = std::max(worst_abs, d);
-                    if (host[i] != 0) worst_rel = std::max(worst_rel, d / std::fabs(double(host[i])));
-                    const float scale = float(r.params.get_double("scale", 0.5));
-                    const Vec3 p = distance_colour(host[i], scale), q = distance_colour(got[i], scale);
-                    a[i] = {std::uint8_t(to_unorm8(p.x)), std::uint8_t(to_unorm8(p.y)), std::uint8_t(to_unorm8(p.z)), 255};
-                    b[i] = {std::uint8_t(to_unorm8(q.x)), std::uint8_t(to_unorm8(q.y)), std::uint8_t(to_unorm8(q.z)), 255};
-                }
-                extra = {{"samples", double(count)}, {"samples_differ", double(differ)}, {"unwritten", double(unwritten)},
-                         {"max_abs", worst_abs}, {"max_rel", worst_rel}};
-                std::printf("  %s: %lld of %zu samples differ, max |d| %.3g, max relative %.3g, unwritten %lld\n",
-                            c.name.c_str(), differ, count, worst_abs, worst_rel, unwritten);
-            } else {
-                continue;
-            }
-            int worst = 0;
-            long long over = 0, differ = 0;
-            double sum = 0;
-            for (std::size_t i = 0; i < a.size(); ++i) {
-                const gfx::Rgba8 &p = a[i], &q = b[i];
-                const int dr = std::abs(p.r - q.r), dg = std::abs(p.g - q.g), db = std::abs(p.b - q.b);
-                const int d = std::max({dr, dg, db});
-                worst = std::max(worst, d);
-                sum += dr + dg + db;
-                differ += d > 0;
-                if (d > c.tolerance.tolerance) ++over;
-            }
-            const double px = double(a.size());
-            const double share = double(over) / px, mean = sum / (3 * px);
-            const bool ok = share <= c.tolerance.max_fail_share;
-            all_ok = all_ok && ok;
-            std::printf("%-38s %-8s %6d %8.4f %8.4f %9.4f %8.4f %4s\n", c.name.c_str(), c.scene.c_str(), worst, mean,
-                        double(differ) / px, share, c.tolerance.max_fail_share, ok ? "yes" : "NO");
-            nlohmann::json row = {{"scene", c.scene}, {"max", worst},       {"mean", mean}, {"differ", double(differ) / px},
-                                  {"share", share},   {"tolerance", c.tolerance.tolerance}, {"ok", ok}};
-            if (!extra.is_null()) row["volume"] = extra;
-            out["cases"][c.name] = row;
-        }
-        out["cases_ok"] = all_ok;
+// A distance case: the CPU's pixels in a, the same body's in a kernel in b.
+void distance_case(const FrameSettings& s, const gfx::RenderRequest& r, std::vector<gfx::Rgba8>& a,
+                   std::vector<gfx::Rgba8>& b) {
+    const float plane = float(r.params.get_double("plane", 0.0)), scale = float(r.params.get_double("scale", 0.5));
+    const int w = s.view.width, h = s.view.height;
+    a.resize(std::size_t(w) * h);
+    b.resize(std::size_t(w) * h);
+    auto* host = reinterpret_cast<std::uint32_t*>(a.data());
+    for (int row = 0; row < h; ++row)
+        for (int x = 0; x < w; ++x)
+            host[row * w + x] = pack_rgba8(distance_pixel(s.fractal, x, row, w, h, plane, scale));
+    std::uint32_t* dev = nullptr;
+    JULIA_CUDA_CHECK(cudaMalloc(&dev, std::size_t(w) * h * 4));
+    distance_scene_kernel<<<dim3((w + 15) / 16, (h + 15) / 16), dim3(16, 16)>>>(s.fractal, w, h, plane, scale, dev);
+    JULIA_CUDA_CHECK(cudaGetLastError());
+    JULIA_CUDA_CHECK(cudaMemcpy(b.data(), dev, std::size_t(w) * h * 4, cudaMemcpyDeviceToHost));
+    JULIA_CUDA_CHECK(cudaFree(dev));
+}
+
+// A field case: the volume the kernel writes against the CPU's, sample by
+// sample (the numbers returned), and as the scene's colours in a and b.
+nlohmann::json field_case(const std::string& name, const FrameSettings& s, const gfx::RenderRequest& r,
+                          std::vector<gfx::Rgba8>& a, std::vector<gfx::Rgba8>& b) {
+    const VolumeGrid& g = s.grid;
+    const std::vector<float> host = cpu_build_volume(s.fractal, g, s.strided);
+    const std::size_t count = host.size();
+    float* dev = nullptr;
+    JULIA_CUDA_CHECK(cudaMalloc(&dev, count * 4));
+    JULIA_CUDA_CHECK(cudaMemset(dev, 0xff, count * 4));  // NaN: a sample never written shows
+    const Dim3 blk = volume_block(), n = volume_blocks(g, s.strided);
+    field_volume_kernel<<<dim3(n.x, n.y, n.z), dim3(blk.x, blk.y, blk.z)>>>(s.fractal, g, s.strided, dev);
+    JULIA_CUDA_CHECK(cudaGetLastError());
+    std::vector<float> got(count);
+    JULIA_CUDA_CHECK(cudaMemcpy(got.data(), dev, count * 4, cudaMemcpyDeviceToHost));
+    JULIA_CUDA_CHECK(cudaFree(dev));
+    double worst_abs = 0, worst_rel = 0;
+    long long differ = 0, unwritten = 0;
+    a.resize(count);
+    b.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        if (got[i] != got[i]) ++unwritten;
+        const double d = std::fabs(double(got[i]) - double(host[i]));
+        if (got[i] != host[i]) ++differ;
+        worst_abs = std::max(worst_abs, d);
+        if (host[i] != 0) worst_rel = std::max(worst_rel, d / std::fabs(double(host[i])));
+        const float scale = float(r.params.get_double("scale", 0.5));
+        const Vec3 p = distance_colour(host[i], scale), q = distance_colour(got[i], scale);
+        a[i] = {std::uint8_t(to_unorm8(p.x)), std::uint8_t(to_unorm8(p.y)), std::uint8_t(to_unorm8(p.z)), 255};
+        b[i] = {std::uint8_t(to_unorm8(q.x)), std::uint8_t(to_unorm8(q.y)), std::uint8_t(to_unorm8(q.z)), 255};
     }
+    const nlohmann::json extra = {{"samples", double(count)},    {"samples_differ", double(differ)},
+                                  {"unwritten", double(unwritten)}, {"max_abs", worst_abs},
+                                  {"max_rel", worst_rel}};
+    std::printf("  %s: %lld of %zu samples differ, max |d| %.3g, max relative %.3g, unwritten %lld\n",
+                name.c_str(), differ, count, worst_abs, worst_rel, unwritten);
+    return extra;
+}
+
+// --manifest: every case on the CPU and the GPU.
+void compare_cases(nlohmann::json& out, const std::string& manifest_path) {
+    // Every case: julia ones through GpuRenderer (the lab's GPU path), the
+    // distance ones through the same per-pixel body in a kernel, the field
+    // ones as the volume the kernel writes (float values, and the 8-bit
+    // colours the scene maps them to).
+    gfx::LabManifest m = gfx::load_manifest(manifest_path);
+    std::printf("\n%-38s %-8s %6s %8s %8s %9s %8s %4s\n", "case (CPU vs GPU)", "scene", "max", "mean", "differ",
+                "share>tol", "allowed", "ok");
+    GpuRenderer gpu;
+    bool all_ok = true;
+    for (const gfx::CaseSpec& c : m.cases) {
+        gfx::RenderRequest r;
+        r.width = c.width;
+        r.height = c.height;
+        for (const auto& [k, v] : c.params) r.params.set(k, v);
+        const FrameSettings s = frame_settings(r);
+        // Pixels, not images: a field case's samples (n³) exceed an image's side limit.
+        std::vector<gfx::Rgba8> a, b;
+        nlohmann::json extra;
+        if (c.scene == "julia") {
+            a = CpuRenderer().render(s).pixels();
+            b = gpu.render_to_image(s).pixels();
+        } else if (c.scene == "distance") {
+            distance_case(s, r, a, b);
+        } else if (c.scene == "field") {
+            extra = field_case(c.name, s, r, a, b);
+        } else {
+            continue;
+        }
+        int worst = 0;
+        long long over = 0, differ = 0;
+        double sum = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            const gfx::Rgba8 &p = a[i], &q = b[i];
+            const int dr = std::abs(p.r - q.r), dg = std::abs(p.g - q.g), db = std::abs(p.b - q.b);
+            const int d = std::max({dr, dg, db});
+            worst = std::max(worst, d);
+            sum += dr + dg + db;
+            differ += d > 0;
+            if (d > c.tolerance.tolerance) ++over;
+        }
+        const double px = double(a.size());
+        const double share = double(over) / px, mean = sum / (3 * px);
+        const bool ok = share <= c.tolerance.max_fail_share;
+        all_ok = all_ok && ok;
+        std::printf("%-38s %-8s %6d %8.4f %8.4f %9.4f %8.4f %4s\n", c.name.c_str(), c.scene.c_str(), worst, mean,
+                    double(differ) / px, share, c.tolerance.max_fail_share, ok ? "yes" : "NO");
+        nlohmann::json row = {{"scene", c.scene}, {"max", worst},       {"mean", mean}, {"differ", double(differ) / px},
+                              {"share", share},   {"tolerance", c.tolerance.tolerance}, {"ok", ok}};
+        if (!extra.is_null()) row["volume"] = extra;
+        out["cases"][c.name] = row;
+    }
+    out["cases_ok"] = all_ok;
+}
+
+int bench(int argc, char** argv) {
+    std::string manifest_path;
+    bool quick = false, interop = false;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--manifest") && i + 1 < argc) manifest_path = argv[++i];
+        else if (!std::strcmp(argv[i], "--quick")) quick = true;
+        else if (!std::strcmp(argv[i], "--interop")) interop = true;
+        else {
+            std::fprintf(stderr, "bench-julia: unknown flag %s\n", argv[i]);
+            return 2;
+        }
+    }
+    std::string why;
+    if (!gpu_available(&why)) {
+        std::fprintf(stderr, "bench-julia: %s\n", why.c_str());
+        return 2;
+    }
+    if (interop) return interop_check();
+    nlohmann::json out;
+    cudaDeviceProp prop{};
+    JULIA_CUDA_CHECK(cudaGetDeviceProperties(&prop, 0));
+    out["device"] = prop.name;
+    out["sms"] = prop.multiProcessorCount;
+    const double tflops = fp32_tflops(), gbs = bandwidth_gbs();
+    out["fp32_tflops"] = tflops;
+    out["bandwidth_gbs"] = gbs;
+    std::printf("device %s, %d SMs: FP32 FMA %.1f TFLOP/s, copy %.0f GB/s (measured)\n", prop.name,
+                prop.multiProcessorCount, tflops, gbs);
+
+    time_volume_kernel(out, tflops, gbs, quick);
+    time_hd_frames(out, tflops, prop, quick);
+    time_resolutions(out, tflops, quick);
+    if (!manifest_path.empty()) compare_cases(out, manifest_path);
     std::printf("\n%s\n", out.dump().c_str());
     return 0;
 }
