@@ -33,11 +33,18 @@ endif()
 if(GFX_PREBUILT_FRAMEWORK)
     # The grader builds many submissions against one framework: it compiles
     # the framework once (trusted) and each submission's build links it.
+    # It gives its users what the library target below gives them, so that
+    # their compile commands are the ones a build of this tree runs (and
+    # ccache has from it): its folder as -I, not as an imported target's
+    # -isystem (SYSTEM OFF), and its private dependencies for the link alone
+    # (LINK_ONLY: none of their include folders or macros).
+    list(TRANSFORM _gfx_framework_private_deps REPLACE "(.+)" "$<LINK_ONLY:\\1>" OUTPUT_VARIABLE _gfx_link_only)
     add_library(gfx_framework STATIC IMPORTED GLOBAL)
     set_target_properties(gfx_framework PROPERTIES
         IMPORTED_LOCATION "${GFX_PREBUILT_FRAMEWORK}"
+        SYSTEM OFF
         INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}/include"
-        INTERFACE_LINK_LIBRARIES "glm::glm;${_gfx_framework_private_deps}")
+        INTERFACE_LINK_LIBRARIES "glm::glm;${_gfx_link_only}")
     if(_gfx_with_window)
         set_property(TARGET gfx_framework APPEND PROPERTY INTERFACE_COMPILE_DEFINITIONS GFX_HAVE_GLFW=1)
     endif()

@@ -126,6 +126,26 @@ print(f"partial_hdr: {sum(c['points'] for c in cs)} points for {sorted(done)}; c
 PY
 }
 
+# The grader's trusted builds (its framework, the solutions) compile each file
+# of theirs with the command of the build that made gfx-grade (its -Werror
+# included), so that ccache has every object from that build: those under
+# PREFIX in WORK_BUILD, at least LEAST of them, compiled as in gfx-grade's build
+# but for paths inside each build folder (pipeline's generated header: those
+# two files miss ccache).
+same_compile_commands() {  # same_compile_commands WORK_BUILD PREFIX LEAST
+    python3 - "$(dirname "$(dirname "$grader")")" "$@" <<'PY'
+import json, sys
+own, work, prefix, least = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+def commands(d):
+    return {e["file"]: e["command"].replace(d + "/", "BUILD/") for e in json.load(open(d + "/compile_commands.json"))}
+built, theirs = commands(own), commands(work)
+files = sorted(f for f in theirs if f.startswith(prefix) and f.endswith(".cpp"))
+assert len(files) >= least, f"only {len(files)} files under {prefix} in {work}"
+bad = [f for f in files if built.get(f) != theirs[f]]
+assert not bad, f"{len(bad)} compiled otherwise than in {own}, {bad[0]}:\n  {work}: {theirs[bad[0]]}\n  {own}: {built.get(bad[0])}"
+PY
+}
+
 # A copy of the fixture solution with one function wrong.
 one_wrong() {
     mkdir -p "$1/fixture"
@@ -145,6 +165,7 @@ framework)
         >"$tmp/log" 2>&1
     rc=$?; [[ $rc == 0 || $rc == 1 ]] || { cat "$tmp/log"; fail "grading the stubs exited $rc"; }
     [[ -s $work/framework/framework/libgfx_framework.a ]] || fail "no framework library in $work/framework"
+    same_compile_commands "$work/framework" "$src/framework/src/" 10 || fail "the framework is not compiled as in gfx-grade's build"
     ;;
 fixture_solutions)
     "$grader" grade "$src/tests/fixture_lab/solutions" "${fixture[@]}" --out "$tmp/out" >"$tmp/log" 2>&1
@@ -439,6 +460,11 @@ PY
 solutions_full)
     "$grader" grade "$src/solutions" --work "$work" "${unsandboxed[@]}" --out "$tmp/out" >"$tmp/log" 2>&1
     rc=$?; [[ $rc == 0 ]] || { tail -60 "$tmp/log"; fail "grading solutions/ exited $rc, expected 0"; }
+    builds=$(grep -l -- "-DGFX_SOLUTIONS_ROOT=$src/solutions\$" "$work"/solutions/*/build/gfx-grade-configure.txt | xargs -r dirname)
+    [[ -n $builds ]] || fail "no build of $src/solutions in $work/solutions"
+    for b in $builds; do
+        same_compile_commands "$b" "$src/solutions/" "$(ls "$src"/solutions/*/*.cpp | wc -l)" || fail "the solutions are not compiled as in gfx-grade's build"
+    done
     ;;
 bless_check)
     "$grader" bless --check --work "$work" >"$tmp/log" 2>&1 || { cat "$tmp/log"; fail "the solutions do not reproduce the golden images"; }

@@ -11,4 +11,7 @@ target_link_libraries(gfx_grader_pipeline
             Threads::Threads PkgConfig::CRYPTO)
 # The grader's own copy of gfxlabs when --repo is not given.
 target_compile_definitions(gfx_grader_pipeline PRIVATE GFX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Whether this build treats warnings as errors: the grader's trusted builds of
+# the framework and the solutions do the same (grade.cpp, trusted_configure).
+target_compile_definitions(gfx_grader_pipeline PRIVATE GFX_GRADER_WERROR=$<BOOL:${GFX_WERROR}>)
 gfx_target_warnings(gfx_grader_pipeline)

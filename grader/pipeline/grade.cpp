@@ -188,6 +188,16 @@ std::vector<std::string> configure_command(const GradeOptions& o, const fs::path
             std::string("-DGFX_CUDA=") + (builds_cuda(o) ? "ON" : "OFF")};
 }
 
+// A configure of the framework's or the solutions' build (trusted code, the
+// repository's own files) with the warning flags of the build that compiled
+// this grader: -Werror where it had it (CI's preset ci), so that each compile
+// command is the one that build ran and ccache has its object. A submission's
+// build never gets -Werror.
+std::vector<std::string> trusted_configure(std::vector<std::string> command) {
+    if (GFX_GRADER_WERROR) command.push_back("-DGFX_WERROR=ON");
+    return command;
+}
+
 std::mutex& build_mutex() {
     static std::mutex m;
     return m;
@@ -230,7 +240,7 @@ fs::path prebuilt_framework(const GradeOptions& o) {
     // so that graders of other labs sharing the folder do not redo it.
     GradeOptions no_labs = o;
     no_labs.labs_root = o.repo / "labs";
-    ProcessResult conf = configure_unless_done(configure_command(no_labs, dir, no_labs.labs_root, false, {}), dir);
+    ProcessResult conf = configure_unless_done(trusted_configure(configure_command(no_labs, dir, no_labs.labs_root, false, {})), dir);
     if (conf.exit_code != 0) throw GraderFault("configuring the framework failed:\n" + tail(conf.output, 4000));
     ProcessResult b = run_process({"cmake", "--build", dir.string(), "-j", one_time_build_jobs(), "--target", "gfx_framework"}, {}, 1800);
     if (b.exit_code != 0) throw GraderFault("building the framework failed:\n" + tail(b.output, 4000));
@@ -519,7 +529,8 @@ fs::path build_solutions(const GradeOptions& o, const std::vector<std::string>& 
     if (built.count(key)) return dir / "build" / "bin";
     WorkFolderLock folder_lock(dir.string() + ".lock", "building the solutions");
     fs::create_directories(dir);
-    ProcessResult conf = configure_unless_done(configure_command(o, dir / "build", o.labs_root, true, labs, framework, given), dir / "build");
+    ProcessResult conf = configure_unless_done(
+        trusted_configure(configure_command(o, dir / "build", o.labs_root, true, labs, framework, given)), dir / "build");
     if (conf.exit_code != 0) throw GraderFault("configuring the solutions failed:\n" + tail(conf.output, 4000));
     std::vector<std::string> build{"cmake", "--build", (dir / "build").string(), "-j", one_time_build_jobs(), "--target"};
     for (const std::string& lab : labs) build.push_back("solution-" + lab);
