@@ -1,5 +1,6 @@
-# Catch2 v2 unit tests (one executable, each TEST_CASE its own ctest test) and
-# integration tests that drive the binaries from the outside.
+# Catch2 v2 unit tests (one executable per file, each TEST_CASE its own ctest
+# test unless GFX_TESTS_PER_EXECUTABLE) and integration tests that drive the
+# binaries from the outside.
 find_package(Catch2 2 REQUIRED)  # Debian's catch2 (v2)
 include(Catch)
 
@@ -12,6 +13,11 @@ add_subdirectory(fixture_lab/labs/fixture "${CMAKE_BINARY_DIR}/tests/fixture")
 # test links the framework (and headless GL and the grader's library where
 # built); tests/<lab>_test.cpp and tests/<lab>_<topic>_test.cpp also link
 # that lab's solution code.
+# GFX_TESTS_PER_EXECUTABLE (the asan-ci preset): each executable is one ctest
+# test, unit.<name>, that runs all its cases in one process. Under the
+# sanitizers a process's start and exit (shadow memory, the leak check) cost
+# ~0.15 s, more than most cases: 380 processes were half of that stage's time.
+option(GFX_TESTS_PER_EXECUTABLE "One ctest test per unit test executable, not one per case" OFF)
 add_library(gfx_catch_main OBJECT test_main.cpp)
 target_link_libraries(gfx_catch_main PUBLIC Catch2::Catch2)
 # Catch2's own implementation (third-party: the runner, its reporters) is the
@@ -42,9 +48,18 @@ foreach(source IN LISTS GFX_UNIT_TEST_SOURCES)
         GFX_BINARY_DIR="${CMAKE_BINARY_DIR}")
     gfx_target_warnings(${target})
     # A check that cannot run here says so with the marker (GFX_SKIPPED in
-    # tests/sandbox_test.cpp): ctest reports it skipped, never passed.
-    catch_discover_tests(${target} TEST_PREFIX "unit.${name}."
-                         PROPERTIES TIMEOUT 120 SKIP_REGULAR_EXPRESSION "GFX-TEST-SKIPPED:")
+    # tests/sandbox_test.cpp): ctest reports it skipped, never passed. Such an
+    # executable's cases stay tests of their own, whatever GFX_TESTS_PER_EXECUTABLE
+    # says: one skipped case must not make the others' run count as skipped.
+    file(READ "${source}" _test_text)
+    string(FIND "${_test_text}" "GFX_SKIPPED" _skips)
+    if(GFX_TESTS_PER_EXECUTABLE AND _skips EQUAL -1)
+        add_test(NAME unit.${name} COMMAND ${target})
+        set_tests_properties(unit.${name} PROPERTIES TIMEOUT 600)
+    else()
+        catch_discover_tests(${target} TEST_PREFIX "unit.${name}."
+                             PROPERTIES TIMEOUT 120 SKIP_REGULAR_EXPRESSION "GFX-TEST-SKIPPED:")
+    endif()
 endforeach()
 
 # Further integration tests register themselves from tests/*.cmake; the lab
