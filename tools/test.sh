@@ -10,6 +10,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
+# Debian's tools first, the ones tools/setup.sh installs and the tests are
+# written for (python3 with python3-skimage, -numpy, -yaml), before what a user
+# put in front of them: a pyenv shim standing for python3 costs 0.4 s of CPU a
+# start against 0.04 s, and a configure starts Python 15 times (9.9 s of CPU
+# against 3.6 s), the grader's ~30 build folders each once. A no-op on a fresh
+# Debian, whose /usr/local/bin is empty.
+export PATH="/usr/bin:$PATH"
 
 # Sanitizers (preset asan-ci): the unit tests (framework, labs' solutions,
 # comparison, reports) and the lab contract on the fixture lab and the broken
