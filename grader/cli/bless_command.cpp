@@ -1,5 +1,5 @@
 // gfx-grade bless [--check]: render the golden images (and their
-// MANIFEST.json) from the solutions, or compare a fresh rendering with them.
+// MANIFEST.json) from the solutions, or compare the solutions' rendering with them.
 #include <gfx/error.h>
 #include <gfx/files.h>
 #include <gfx/image.h>
@@ -48,9 +48,17 @@ std::string old_hash(const BlessLab& b, const std::string& case_name) {
 
 // Renders one case into render_dir and records it in the manifest; with
 // --check, prints whether it matches. Returns 1 when it differs, else 0.
+// --check takes the rendering through the references' cache: the grading of
+// the same solution binary (solutions_full, a class) rendered it already.
 int bless_case(const CommonOptions& c, const fs::path& bin, BlessLab& b, const CaseSpec& spec, bool check) {
     const std::string file = spec.name + "." + spec.format;
-    double seconds = render_reference(c.grade, bin / ("solution-" + b.lab), spec, b.render_dir / file);
+    const fs::path solution = bin / ("solution-" + b.lab);
+    double seconds = 0;
+    if (check)
+        fs::copy_file(cached_reference(c.grade, solution, spec, seconds), b.render_dir / file,
+                      fs::copy_options::overwrite_existing);
+    else
+        seconds = render_reference(c.grade, solution, spec, b.render_dir / file);
     const std::string hash = sha256_file(b.render_dir / file);
     ImageRgbF img = load_float_image(b.render_dir / file);
     // Keep the recorded time while the image is unchanged, so that a

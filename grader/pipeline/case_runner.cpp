@@ -79,8 +79,8 @@ double golden_seconds(const fs::path& references_root, const std::string& lab, c
     }
 }
 
-// The reference image of a case, rendered by the solution through a cache
-// keyed by the solution binary's hash and the case's flags.
+}  // namespace
+
 fs::path cached_reference(const GradeOptions& o, const fs::path& binary, const CaseSpec& spec, double& seconds) {
     static std::mutex mutex;  // the same solution binary is hashed once per run
     static std::map<std::string, std::string> binary_hashes;
@@ -110,6 +110,8 @@ fs::path cached_reference(const GradeOptions& o, const fs::path& binary, const C
     write_file_atomic(meta, nlohmann::json{{"case", spec.name}, {"seconds", seconds}}.dump());
     return image;
 }
+
+namespace {
 
 void copy_into(const fs::path& from, const fs::path& to) {
     std::error_code ec;

@@ -102,6 +102,13 @@ std::filesystem::path build_stubs(const GradeOptions& options, const std::string
 double render_reference(const GradeOptions& options, const std::filesystem::path& binary,
                         const CaseSpec& spec, const std::filesystem::path& out_file);
 
+// The reference image of a case, rendered by the solution `binary` through a
+// cache in the work folder keyed by the binary's hash and the case's flags
+// (the same binary and flags render the same bytes); its wall time in
+// `seconds`. Throws GraderFault as render_reference does.
+std::filesystem::path cached_reference(const GradeOptions& options, const std::filesystem::path& binary,
+                                       const CaseSpec& spec, double& seconds);
+
 // Runs one case: the student's binary in the sandbox (an empty path: the lab
 // did not build, `out` is left as it is), the reference (live from
 // `reference_binary` through the cache, or the golden image when empty),
