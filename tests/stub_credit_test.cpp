@@ -1,7 +1,8 @@
 // The credit rule for cases that the labs' stubs pass (pipeline/stub_credit.h):
 // such a case counts only where the same submission passes, for every task
-// of its todo, a case of that task that the stubs fail; a hidden companion
-// counts but is never named.
+// of its todo, a case of that task that the stubs fail; a visible case's
+// companions are visible (a hidden one would show its verdict at once), a
+// hidden case may have hidden ones, and no message names a hidden case.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -74,11 +75,13 @@ TEST_CASE("a case the stubs pass counts nothing on its own", "[stub_credit]") {
     const CaseResult& black = find(lab, "hdr.reinhard.black");
     CHECK(black.verdict == Verdict::not_attempted);
     CHECK(black.points == 0);
-    CHECK(black.message.find("hdr.reinhard.gray, hdr.reinhard.chart or a hidden case") != std::string::npos);
-    // glow.zero lacks both tasks; glow's only companion is hidden: never named.
+    CHECK(black.message.find("(hdr.reinhard.gray or hdr.reinhard.chart)") != std::string::npos);
+    // glow.zero lacks both tasks; glow's only companion is hidden: it is no
+    // companion of a visible case, and it is never named.
     const CaseResult& zero = find(lab, "hdr.glow.zero");
     CHECK(zero.verdict == Verdict::not_attempted);
-    CHECK(zero.message.find("hdr.glow (a hidden case)") != std::string::npos);
+    CHECK(zero.message.find("hdr.glow (none among the cases graded in this run") != std::string::npos);
+    CHECK(zero.message.find("hidden") == std::string::npos);
     CHECK(zero.message.find("hdr.glow.sky") == std::string::npos);
     CHECK(find(lab, "hdr.given").verdict == Verdict::passed);
 }
@@ -91,13 +94,28 @@ TEST_CASE("a passed companion of every task makes it count, exactly what is done
     CHECK(find(lab, "hdr.reinhard.black").points == 2);
     const CaseResult& zero = find(lab, "hdr.glow.zero");
     CHECK(zero.verdict == Verdict::not_attempted);
-    CHECK(zero.message.find("a case of hdr.glow that the stubs fail (a hidden case)") != std::string::npos);
+    CHECK(zero.message.find("a case of hdr.glow that the stubs fail (none among") != std::string::npos);
     CHECK(zero.message.find("hdr.reinhard (") == std::string::npos);  // that task is proven
     CHECK(score(lab) == 4);
-    // Both done: everything counts; a hidden companion serves as well.
+    // Both done, but glow's only passed companion is hidden: the visible
+    // glow.zero still does not count, or its points would tell the student
+    // the hidden case's verdict before the due date (without the rule's
+    // visibility condition it would count: 8 points).
     LabResult full = graded({"hdr.reinhard.black", "hdr.reinhard.gray", "hdr.glow.zero", "hdr.glow.sky"});
     credit_stub_cases(full, specs());
-    CHECK(score(full) == 8);
+    CHECK(find(full, "hdr.glow.zero").verdict == Verdict::not_attempted);
+    CHECK(score(full) == 6);
+}
+
+TEST_CASE("a hidden companion counts for a hidden case only", "[stub_credit]") {
+    std::vector<CreditCase> lab{{"d.t.zero", {"d.t"}, false, true, true},       // visible, the stubs draw it
+                                {"d.t.quiet", {"d.t"}, true, true, true},       // hidden, the stubs draw it
+                                {"d.t.sky", {"d.t"}, true, false, true}};       // hidden companion, passed
+    CHECK(unproven_tasks(lab, 0) == std::vector<std::string>{"d.t"});
+    CHECK(companions(lab, 0, "d.t").empty());
+    CHECK(unproven_tasks(lab, 1).empty());
+    CHECK(companions(lab, 1, "d.t") == std::vector<std::size_t>{2});
+    CHECK(uncredited_message(lab, 0, {"d.t"}).find("hidden") == std::string::npos);
 }
 
 TEST_CASE("a companion must itself be failed by the stubs and passed", "[stub_credit]") {
@@ -106,7 +124,7 @@ TEST_CASE("a companion must itself be failed by the stubs and passed", "[stub_cr
                                 {"a.t.two", {"a.t"}, false, false, false},  // not passed
                                 {"a.t.three", {"a.t"}, false, std::nullopt, true}};  // not measured
     CHECK(unproven_tasks(lab, 0) == std::vector<std::string>{"a.t"});
-    CHECK(companions(lab, "a.t") == std::vector<std::size_t>{2});
+    CHECK(companions(lab, 0, "a.t") == std::vector<std::size_t>{2});
     CHECK(uncredited_message(lab, 0, {"a.t"}).find("(a.t.two)") != std::string::npos);
     lab[2].passed = true;
     CHECK(unproven_tasks(lab, 0).empty());
@@ -120,6 +138,6 @@ TEST_CASE("at most three companions are named", "[stub_credit]") {
     std::vector<CreditCase> lab{{"c.t.zero", {"c.t"}, false, true, true}};
     for (int k = 0; k < 5; ++k) lab.push_back({"c.t." + std::to_string(k), {"c.t"}, k == 4, false, false});
     const std::string m = uncredited_message(lab, 0, unproven_tasks(lab, 0));
-    CHECK(m.find("(c.t.0, c.t.1, c.t.2, 1 more or a hidden case)") != std::string::npos);
+    CHECK(m.find("(c.t.0, c.t.1, c.t.2 or 1 more)") != std::string::npos);
     CHECK(m.find("c.t.4") == std::string::npos);
 }

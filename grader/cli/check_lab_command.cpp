@@ -204,7 +204,7 @@ std::optional<bool> stubs_pass_at(const CaseSpec& c, const fs::path& stub_image,
 
 // The cases the stubs pass: each counts for a student only beside a passed
 // case of its task that the stubs fail (pipeline/stub_credit.h). A notice
-// where every task of its todo has such a case (the hidden ones too), an
+// where every task of its todo has such a case (visible for a visible case), an
 // error where one has none: that case could never count. A case whose stub
 // verdict is unknown (scaled, without a solution) is taken as a companion.
 void check_stub_companions(const std::vector<CaseSpec>& cases, const std::map<std::string, bool>& verdicts,
@@ -219,7 +219,7 @@ void check_stub_companions(const std::vector<CaseSpec>& cases, const std::map<st
         const CaseSpec& c = cases[i];
         std::string alone;
         for (const std::string& task : c.todo)
-            if (companions(lab, task).empty()) alone += (alone.empty() ? "" : ", ") + task;
+            if (companions(lab, i, task).empty()) alone += (alone.empty() ? "" : ", ") + task;
         if (!alone.empty())
             f.add(fmt::format("{}: case {}: the stubs pass it (their untouched output is within its tolerance of "
                               "the reference), and no case that the stubs fail lists {} in its todo: it could never "

@@ -12,13 +12,13 @@ bool lists(const CreditCase& c, const std::string& task) {
     return std::find(c.todo.begin(), c.todo.end(), task) != c.todo.end();
 }
 
-// "hdr.reinhard.gray, hdr.reinhard.chart or a hidden case": the visible
-// companions of `task` (three by name at most), never a hidden one's name.
+// "hdr.reinhard.gray, hdr.reinhard.chart or a hidden case": the companions
+// of `task` for lab[self] (three by name at most), never a hidden one's name
+// (a hidden case has hidden companions only where lab[self] is hidden too).
 std::string companion_names(const std::vector<CreditCase>& lab, std::size_t self, const std::string& task) {
     std::vector<std::string> names;
     bool hidden = false;
-    for (std::size_t j : companions(lab, task)) {
-        if (j == self) continue;
+    for (std::size_t j : companions(lab, self, task)) {
         if (lab[j].hidden) hidden = true;
         else names.push_back(lab[j].name);
     }
@@ -33,10 +33,11 @@ std::string companion_names(const std::vector<CreditCase>& lab, std::size_t self
 
 }  // namespace
 
-std::vector<std::size_t> companions(const std::vector<CreditCase>& lab, const std::string& task) {
+std::vector<std::size_t> companions(const std::vector<CreditCase>& lab, std::size_t i, const std::string& task) {
     std::vector<std::size_t> out;
     for (std::size_t j = 0; j < lab.size(); ++j)
-        if (lists(lab[j], task) && lab[j].stubs_pass == false) out.push_back(j);
+        if (j != i && lists(lab[j], task) && lab[j].stubs_pass == false && (lab[i].hidden || !lab[j].hidden))
+            out.push_back(j);
     return out;
 }
 
@@ -45,8 +46,8 @@ std::vector<std::string> unproven_tasks(const std::vector<CreditCase>& lab, std:
     if (!c.passed || c.stubs_pass != true) return {};
     std::vector<std::string> unproven;
     for (const std::string& task : c.todo) {
-        const std::vector<std::size_t> found = companions(lab, task);
-        if (std::none_of(found.begin(), found.end(), [&](std::size_t j) { return j != i && lab[j].passed; }))
+        const std::vector<std::size_t> found = companions(lab, i, task);
+        if (std::none_of(found.begin(), found.end(), [&](std::size_t j) { return lab[j].passed; }))
             unproven.push_back(task);
     }
     return unproven;

@@ -13,8 +13,10 @@
 //   lab that lists that task and that the stubs fail (a companion).
 //
 // Otherwise C is "not attempted" with 0 points, and its message says why and
-// which cases would make it count. A hidden case may be the companion, but a
-// message never names one ("a hidden case"). The rule runs once, after every
+// which cases would make it count. A visible case's companions are visible:
+// its points are shown at once, and a hidden companion would tell the student
+// that hidden case's verdict before the due date. A hidden case may have
+// hidden companions too; a message never names one ("a hidden case"). The rule runs once, after every
 // case of a submission is judged (grade_submission), so that every report is
 // written from the same verdicts.
 #include <cstddef>
@@ -37,9 +39,10 @@ struct CreditCase {
     bool passed = false;             // this submission passed it
 };
 
-// The cases of `lab` that can make a case with `task` in its todo count:
-// those that list `task` and that the stubs are known to fail.
-std::vector<std::size_t> companions(const std::vector<CreditCase>& lab, const std::string& task);
+// The cases of `lab` that can make lab[i] count for `task` (in its todo):
+// the others that list `task` and that the stubs are known to fail, visible
+// ones only where lab[i] is visible.
+std::vector<std::size_t> companions(const std::vector<CreditCase>& lab, std::size_t i, const std::string& task);
 
 // The tasks of lab[i]'s todo for which this submission passed no companion.
 // Empty where lab[i] counts as it is: the stubs fail it (or were not
