@@ -105,10 +105,19 @@ bool stub_image_passes(const fs::path& image, const CaseSpec& spec, const Graded
     }
 }
 
+// What the stubs' verdict is judged by besides the images: the case's
+// tolerances (image_passes), so that a verdict cached before `gfx-grade
+// tolerance` or an edit of lab.toml is not read back after it.
+std::string tolerance_key(const Tolerance& t) {
+    const auto opt = [](const std::optional<double>& v) { return v ? fmt::format("{}", *v) : std::string("-"); };
+    return fmt::format("tolerance {} {} {} {} {} {}", t.tolerance, t.max_fail_share, t.hard_max, opt(t.min_psnr),
+                       opt(t.min_ssim), opt(t.max_flip_mean));
+}
+
 }  // namespace
 
 // The verdict is cached too, in WORK/stub-cache/KEY.verdict.json, keyed by the
-// stub run and the reference file's content (and once per run in memory):
+// stub run, the case's tolerances and the reference file's content (and once per run in memory):
 // every case of every submission asks, and a comparison (FLIP, SSIM) costs
 // more than reading it back.
 bool stubs_pass(const GradeOptions& o, const std::string& lab, const CaseSpec& spec, const GradedImage& reference,
@@ -116,14 +125,15 @@ bool stubs_pass(const GradeOptions& o, const std::string& lab, const CaseSpec& s
     const fs::path binary = build_stubs(o, lab);
     const std::string run_key = stub_run_key(binary, spec);
     static std::mutex mutex;
-    static std::map<std::string, bool> known;  // run key + reference path: once per run
-    const std::string memo_key = run_key + "\n" + reference_file.string();
+    static std::map<std::string, bool> known;  // run key + tolerances + reference path: once per run
+    const std::string judged_by = tolerance_key(spec.tolerance);
+    const std::string memo_key = run_key + "\n" + judged_by + "\n" + reference_file.string();
     {
         std::lock_guard lock(mutex);
         if (auto it = known.find(memo_key); it != known.end()) return it->second;
     }
     const fs::path verdict = o.work_root / "stub-cache" /
-                             (sha256_hex(run_key + "\n" + file_hash(reference_file)) + ".verdict.json");
+                             (sha256_hex(run_key + "\n" + judged_by + "\n" + file_hash(reference_file)) + ".verdict.json");
     std::optional<bool> passes;
     std::error_code ec;
     if (fs::exists(verdict, ec)) {
