@@ -52,6 +52,8 @@ foreach(source IN LISTS GFX_UNIT_TEST_SOURCES)
     # executable's cases stay tests of their own, whatever GFX_TESTS_PER_EXECUTABLE
     # says: one skipped case must not make the others' run count as skipped.
     file(READ "${source}" _test_text)
+    # Read at configure time: a marker added later must configure again.
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${source}")
     string(FIND "${_test_text}" "GFX_SKIPPED" _skips)
     if(GFX_TESTS_PER_EXECUTABLE AND _skips EQUAL -1)
         add_test(NAME unit.${name} COMMAND ${target})

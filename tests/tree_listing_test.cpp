@@ -114,6 +114,49 @@ TEST_CASE("tree listing: an unreadable folder is the error, the rest is still li
     fs::permissions(tree / "b" / "locked", fs::perms::owner_all);
 }
 
+// folder_usage must fail closed where a run, owning its output folder (the
+// unprivileged sandbox), takes the grader's read access away: a folder it
+// cannot open or list, or one whose entries it cannot stat (made 0444), counts
+// as over. Root reads every folder, so the walk runs as nobody; the control
+// is the same tree readable again, walked by the same child.
+TEST_CASE("folder usage: a folder the walk cannot read counts as over", "[tree_listing]") {
+    TempDir tmp;
+    const fs::path unlisted = tmp.path / "unlisted", unstatable = tmp.path / "unstatable";
+    spit(unlisted / "big.bin", std::string(8192, 'x'));
+    spit(unstatable / "d" / "big.bin", std::string(8192, 'x'));
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+        if (::geteuid() == 0 && ::setuid(65534) != 0) ::_exit(10);
+        const auto usage = [](const fs::path& dir) { return gfx::grade::folder_usage(dir, 1000); };
+        const auto open_a = usage(unlisted), open_b = usage(unstatable);  // the control
+        const bool control = !open_a.walk_capped && open_a.bytes > 0 && !open_b.walk_capped && open_b.bytes > 0;
+        ::_exit(control ? 0 : 1);
+    }
+    int status = 0;
+    REQUIRE(::waitpid(child, &status, 0) == child);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 0);  // readable: counted, not over
+
+    fs::permissions(unlisted, fs::perms::owner_write | fs::perms::owner_exec | fs::perms::others_write |
+                                  fs::perms::others_exec);  // 0303: writable, not listable
+    fs::permissions(unstatable / "d", fs::perms::owner_read | fs::perms::others_read);  // 0404: listed, not entered
+    const pid_t locked = ::fork();
+    REQUIRE(locked >= 0);
+    if (locked == 0) {
+        if (::geteuid() == 0 && ::setuid(65534) != 0) ::_exit(10);
+        const bool a = gfx::grade::folder_usage(unlisted, 1000).walk_capped;
+        const bool b = gfx::grade::folder_usage(unstatable, 1000).walk_capped;
+        ::_exit((a ? 0 : 1) + (b ? 0 : 2));
+    }
+    REQUIRE(::waitpid(locked, &status, 0) == locked);
+    REQUIRE(WIFEXITED(status));
+    INFO("exit 1: an unlistable folder is not over; 2: a folder of unstatable entries is not over; 10: setuid failed");
+    CHECK(WEXITSTATUS(status) == 0);
+    fs::permissions(unlisted, fs::perms::owner_all);
+    fs::permissions(unstatable / "d", fs::perms::owner_all);
+}
+
 // folder_usage.h's clean-up after a build past its folder's limit walks the
 // build folder with list_tree: what a link points at outside it stays.
 TEST_CASE("tree listing: remove_files_written_since removes the new files, never a link's target", "[tree_listing]") {

@@ -42,8 +42,12 @@ struct UsageWalk {
             return;
         }
         while (!usage.walk_capped) {
+            errno = 0;
             const dirent* entry = ::readdir(dir);
-            if (!entry) break;
+            if (!entry) {
+                if (errno != 0) usage.walk_capped = true;  // an error, not the folder's end
+                break;
+            }
             const char* name = entry->d_name;
             if (std::strcmp(name, ".") == 0 || std::strcmp(name, "..") == 0) continue;
             if (++usage.entries > max_entries) {
@@ -51,7 +55,12 @@ struct UsageWalk {
                 break;
             }
             struct stat st {};
-            if (::fstatat(::dirfd(dir), name, &st, AT_SYMLINK_NOFOLLOW) != 0) continue;  // gone meanwhile
+            if (::fstatat(::dirfd(dir), name, &st, AT_SYMLINK_NOFOLLOW) != 0) {
+                // Gone meanwhile; anything else (a folder made 0444 by its run:
+                // listed, but nothing in it stat-able) counts as over.
+                if (errno != ENOENT) usage.walk_capped = true;
+                continue;
+            }
             if (seen.insert({st.st_dev, st.st_ino}).second)
                 usage.bytes += static_cast<std::uintmax_t>(st.st_blocks) * 512;
             if (!S_ISDIR(st.st_mode)) continue;
@@ -75,7 +84,10 @@ struct UsageWalk {
 FolderUsage folder_usage(const fs::path& dir, std::size_t max_entries) {
     UsageWalk walk{max_entries, {}, {}};
     const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-    if (fd >= 0) walk.add_folder(fd, 1);
+    if (fd >= 0)
+        walk.add_folder(fd, 1);
+    else if (errno != ENOENT)
+        walk.usage.walk_capped = true;  // there, but unreadable (a run's chmod 0300 of its own folder)
     return walk.usage;
 }
 
